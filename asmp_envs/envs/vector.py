@@ -1,0 +1,178 @@
+"""N > 1 views of the batched task: a Gymnasium ``VectorEnv`` and an SB3 ``VecEnv``.
+
+Both autoreset in the same step (the ended episode's last observation is in
+``info['final_obs']`` / ``terminal_observation``), because that is what SB3 needs and what the
+batched task does natively.
+"""
+
+from __future__ import annotations
+
+from collections.abc import Sequence
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium.utils import seeding
+from gymnasium.vector import AutoresetMode, VectorEnv
+from gymnasium.vector.utils import batch_space
+from stable_baselines3.common.vec_env.base_vec_env import VecEnv
+
+from asmp_envs.envs.go1_env import action_space, observation_space
+from asmp_envs.envs.rendering import SceneRenderer
+from asmp_envs.tasks.config import TaskConfig
+from asmp_envs.tasks.locomotion import Go1TerrainTask
+
+
+def _seeds(seed: int | Sequence[int] | None, n: int) -> list[int | None]:
+    if seed is None:
+        return [None] * n
+    if isinstance(seed, (int, np.integer)):
+        return [int(seed) + i for i in range(n)]
+    seeds = list(seed)
+    if len(seeds) != n:
+        raise ValueError(f"expected {n} seeds, got {len(seeds)}")
+    return seeds
+
+
+def seed_task(task: Go1TerrainTask, ids: np.ndarray, seeds: list[int | None]) -> None:
+    """Give each robot the generator gymnasium would give a single env with that seed."""
+    task.seed(ids, [seeding.np_random(s)[0] for s in seeds])
+
+
+class Go1VectorEnv(VectorEnv):
+    """``gym.make_vec(id, num_envs=N)``: N robots stepped together on ``mujoco.batch``.
+
+    Info values are (N, ...) arrays with the keys of ``Go1Env``'s info. When robots finish an
+    episode, ``info['final_obs']`` (N, 47) holds their last observations, ``info['final_info']``
+    the step's info, and ``info['_final_obs']`` the mask of robots that finished.
+    """
+
+    metadata = {"render_modes": ["rgb_array"], "render_fps": 50, "autoreset_mode": AutoresetMode.SAME_STEP}
+
+    def __init__(self, num_envs: int = 256, render_mode: str | None = None, **kwargs: Any) -> None:
+        self.config = TaskConfig.from_kwargs(**kwargs)
+        self.task = Go1TerrainTask(num_envs, self.config)
+        self.num_envs = num_envs
+        self.single_observation_space = observation_space()
+        self.single_action_space = action_space()
+        self.observation_space = batch_space(self.single_observation_space, num_envs)
+        self.action_space = batch_space(self.single_action_space, num_envs)
+        self.render_mode = render_mode
+        self._renderer = SceneRenderer(self.task)
+        self._np_random = None
+
+    def reset(self, *, seed: int | list[int] | None = None, options: dict | None = None):
+        options = dict(options or {})
+        mask = options.pop("reset_mask", None)
+        ids = np.arange(self.num_envs) if mask is None else np.flatnonzero(mask)
+        if seed is not None or self._np_random is None:
+            seed_task(self.task, ids, _seeds(seed, len(ids)) if seed is not None else [None] * len(ids))
+            self._np_random, _ = seeding.np_random(seed if isinstance(seed, int) else None)
+        self.task.reset(ids, options)
+        return self.task.obs.copy(), self.task.reset_info()
+
+    def step(self, actions):
+        obs, reward, terminated, truncated, info = self.task.step(np.asarray(actions), autoreset=True)
+        done = terminated | truncated
+        if done.any():
+            info["_final_obs"] = done
+            info["_final_info"] = done
+            info["final_info"] = {k: v for k, v in info.items() if not k.startswith(("final", "_final"))}
+        return obs, reward, terminated, truncated, info
+
+    def set_command(self, ids, command) -> None:
+        self.task.set_command(ids, command)
+
+    def render(self):
+        if self.render_mode == "rgb_array":
+            return self._renderer.render(0)
+        return None
+
+    def close_extras(self, **kwargs: Any) -> None:
+        self._renderer.close()
+
+
+class Go1SB3VecEnv(VecEnv):
+    """The batched task as a Stable-Baselines3 ``VecEnv`` that PPO trains directly.
+
+    ``infos[i]`` carries ``terminal_observation`` and ``TimeLimit.truncated`` where robot ``i``
+    finished, plus the keys named in ``info_keys`` (building 1024 dicts of every key each step
+    would cost more than the physics). The full batched info of the last step is
+    ``last_info`` (for callbacks that log reward terms).
+    """
+
+    def __init__(
+        self,
+        num_envs: int = 256,
+        seed: int | None = None,
+        info_keys: Sequence[str] = ("terrain_friction", "terrain_roughness"),
+        render_mode: str | None = None,
+        **kwargs: Any,
+    ) -> None:
+        self.config = TaskConfig.from_kwargs(**kwargs)
+        self.task = Go1TerrainTask(num_envs, self.config)
+        super().__init__(num_envs, observation_space(), action_space())
+        self.render_mode = render_mode
+        self.info_keys = tuple(info_keys)
+        self._renderer = SceneRenderer(self.task)
+        self._actions: np.ndarray | None = None
+        self.last_info: dict[str, np.ndarray] = {}
+        self._seeds = _seeds(seed, num_envs) if seed is not None else [None] * num_envs
+        self._seeded = False
+
+    def seed(self, seed: int | None = None) -> Sequence[None | int]:
+        self._seeds = _seeds(seed, self.num_envs)
+        self._seeded = False
+        return self._seeds
+
+    def reset(self) -> np.ndarray:
+        ids = np.arange(self.num_envs)
+        if not self._seeded:
+            seed_task(self.task, ids, self._seeds)
+            self._seeded = True
+        self.task.reset(ids, self._options or None)
+        self._reset_options()
+        self.last_info = self.task.reset_info()
+        return self.task.obs.copy()
+
+    def step_async(self, actions: np.ndarray) -> None:
+        self._actions = np.asarray(actions)
+
+    def step_wait(self):
+        obs, reward, terminated, truncated, info = self.task.step(self._actions, autoreset=True)
+        self.last_info = info
+        done = terminated | truncated
+        infos: list[dict[str, Any]] = [{} for _ in range(self.num_envs)]
+        for key in self.info_keys:
+            values = info[key]
+            for i in range(self.num_envs):
+                infos[i][key] = values[i]
+        for i in np.flatnonzero(done):
+            infos[i]["terminal_observation"] = info["final_obs"][i]
+            infos[i]["TimeLimit.truncated"] = bool(truncated[i] and not terminated[i])
+        return obs, reward.astype(np.float32), done, infos
+
+    def set_command(self, ids, command) -> None:
+        self.task.set_command(ids, command)
+
+    def close(self) -> None:
+        self._renderer.close()
+
+    def render(self, mode: str | None = None):
+        return self._renderer.render(0)
+
+    def get_images(self) -> Sequence[np.ndarray | None]:
+        return [self._renderer.render(0)]
+
+    # VecEnv's attribute plumbing: this env is one object, so every index sees the same one.
+    def get_attr(self, attr_name: str, indices=None) -> list[Any]:
+        return [getattr(self, attr_name)] * len(self._get_indices(indices))
+
+    def set_attr(self, attr_name: str, value: Any, indices=None) -> None:
+        setattr(self, attr_name, value)
+
+    def env_method(self, method_name: str, *args, indices=None, **kwargs) -> list[Any]:
+        return [getattr(self, method_name)(*args, **kwargs)] * len(self._get_indices(indices))
+
+    def env_is_wrapped(self, wrapper_class: type[gym.Wrapper], indices=None) -> list[bool]:
+        return [False] * len(self._get_indices(indices))

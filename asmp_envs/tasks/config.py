@@ -1,0 +1,158 @@
+"""Every tunable of the locomotion task, typed, with its default and its allowed range.
+
+``TaskConfig(**kwargs)`` is what ``gym.make(id, **kwargs)`` builds; unknown names and values out
+of range raise ``ValueError`` with the allowed range in the message.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import difflib
+import math
+from dataclasses import dataclass, field
+from typing import Any
+
+from asmp_envs.sim.terrain import TERRAIN_TYPES
+
+# Weights of Appendix Table 1 (paper), with the gait terms as walk-these-ways implements them
+# (rewards with scale +4, GUIDE §3). Positive weights are rewards, negative ones penalties.
+DEFAULT_REWARD_SCALES: dict[str, float] = {
+    "tracking_lin_vel": 1.0,
+    "tracking_ang_vel": 0.5,
+    "feet_swing": 4.0,
+    "feet_stance": 4.0,
+    "dof_pos_limits": -10.0,
+    "torques": -1e-4,
+    "dof_vel": -1e-4,
+    "dof_acc": -2.5e-7,
+    "collision": -5.0,
+    "orientation": -5.0,
+    "action_rate": -0.1,
+    "action_smoothness": -0.1,
+}
+REWARD_COMBINATIONS = ("positive_exp", "sum", "clip")
+
+
+def _pair(name: str, value: Any, lo: float = -math.inf, hi: float = math.inf) -> tuple:
+    try:
+        a, b = (float(v) for v in value)
+    except (TypeError, ValueError):
+        raise ValueError(f"{name} must be a (low, high) pair, got {value!r}") from None
+    if not (lo <= a <= b <= hi):
+        raise ValueError(f"{name} must satisfy {lo} <= low <= high <= {hi}, got ({a}, {b})")
+    return (a, b)
+
+
+@dataclass
+class TaskConfig:
+    # terrain
+    friction_range: tuple[float, float] = (0.25, 3.0)
+    friction_source: str = "uniform"  # "uniform": U(friction_range) per tile; "type": tile's type
+    roughness_levels: tuple[float, ...] | None = None  # None: flat world
+    tile_layout: list | None = None  # grid of terrain type names
+    tile_roughness: list | None = None  # grid of roughness values (m)
+    tile_rows: int = 16
+    tile_cols: int = 16
+    tile_size: float = 2.0
+    world_seed: int = 0
+    # control
+    action_scale: float = 0.5
+    substeps: int = 4
+    # gait clock (walk-these-ways trot)
+    gait_frequency: float = 3.0
+    gait_phase_offsets: tuple[float, float, float, float] = (0.0, 0.5, 0.5, 0.0)  # FR FL RR RL
+    gait_stance_fraction: float = 0.5
+    gait_kappa: float = 0.07
+    # reward
+    reward_scales: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_REWARD_SCALES))
+    reward_combination: str = "positive_exp"
+    negative_reward_sigma: float = 0.02
+    tracking_sigma_lin: float = 0.25
+    tracking_sigma_ang: float = 0.25
+    foot_force_sigma: float = 100.0
+    foot_vel_sigma: float = 10.0
+    soft_joint_limit: float = 0.9
+    # commands
+    command_vx_range: tuple[float, float] = (-1.0, 1.5)
+    command_vy_range: tuple[float, float] = (-0.6, 0.6)
+    command_yaw_range: tuple[float, float] = (-1.0, 1.0)
+    command_resample_s: float = 10.0
+    command: tuple[float, float, float] | None = None  # fixed command for every robot
+    # episode
+    episode_length_s: float = 20.0
+    fall_tilt: float = 1.0  # rad; also a fall: the trunk touches the ground
+    edge_margin: float = 1.0  # m; an episode is truncated this close to the world's edge
+    spawn_margin: float = 3.0  # m from the edge
+    # domain randomisation
+    added_mass_range: tuple[float, float] = (-0.5, 1.5)  # kg on the trunk
+    motor_strength_range: tuple[float, float] = (0.9, 1.1)  # scales Kp, Kd and torque limit
+    joint_noise: float = 0.05  # rad, uniform, at reset
+    nthread: int = 2
+
+    def __post_init__(self) -> None:
+        self.friction_range = _pair("friction_range", self.friction_range, 0.0, 10.0)
+        if self.friction_range[0] <= 0:
+            raise ValueError(f"friction_range must be > 0, got {self.friction_range}")
+        if self.friction_source not in ("uniform", "type"):
+            raise ValueError(f"friction_source must be 'uniform' or 'type', got {self.friction_source!r}")
+        if self.roughness_levels is not None:
+            self.roughness_levels = tuple(float(x) for x in self.roughness_levels)
+            if any(not (0 <= x <= 0.2) for x in self.roughness_levels):
+                raise ValueError(f"roughness_levels must lie in [0, 0.2] m, got {self.roughness_levels}")
+        if self.tile_layout is not None:
+            for name in (n for row in self.tile_layout for n in row):
+                if name not in TERRAIN_TYPES:
+                    close = difflib.get_close_matches(str(name), TERRAIN_TYPES, n=1)
+                    hint = f" (did you mean {close[0]!r}?)" if close else ""
+                    raise ValueError(
+                        f"unknown terrain type {name!r}{hint}; known: {', '.join(TERRAIN_TYPES)}"
+                    )
+        for name in ("tile_rows", "tile_cols", "substeps"):
+            if int(getattr(self, name)) < 1:
+                raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
+        for name in (
+            "tile_size", "action_scale", "gait_frequency", "gait_kappa", "negative_reward_sigma",
+            "tracking_sigma_lin", "tracking_sigma_ang", "foot_force_sigma", "foot_vel_sigma",
+            "command_resample_s", "episode_length_s", "fall_tilt",
+        ):  # fmt: skip
+            if not float(getattr(self, name)) > 0:
+                raise ValueError(f"{name} must be > 0, got {getattr(self, name)}")
+        if not 0 < self.gait_stance_fraction < 1:
+            raise ValueError(f"gait_stance_fraction must be in (0, 1), got {self.gait_stance_fraction}")
+        if not 0 < self.soft_joint_limit <= 1:
+            raise ValueError(f"soft_joint_limit must be in (0, 1], got {self.soft_joint_limit}")
+        if len(self.gait_phase_offsets) != 4:
+            raise ValueError("gait_phase_offsets needs one offset per foot (FR, FL, RR, RL)")
+        unknown = set(self.reward_scales) - set(DEFAULT_REWARD_SCALES)
+        if unknown:
+            raise ValueError(
+                f"unknown reward terms {sorted(unknown)}; known: {', '.join(DEFAULT_REWARD_SCALES)}"
+            )
+        self.reward_scales = {**DEFAULT_REWARD_SCALES, **self.reward_scales}
+        if self.reward_combination not in REWARD_COMBINATIONS:
+            raise ValueError(
+                f"reward_combination must be one of {REWARD_COMBINATIONS}, got {self.reward_combination!r}"
+            )
+        self.command_vx_range = _pair("command_vx_range", self.command_vx_range)
+        self.command_vy_range = _pair("command_vy_range", self.command_vy_range)
+        self.command_yaw_range = _pair("command_yaw_range", self.command_yaw_range)
+        if self.command is not None:
+            self.command = tuple(float(c) for c in self.command)
+            if len(self.command) != 3 or not all(math.isfinite(c) for c in self.command):
+                raise ValueError(f"command must be 3 finite numbers (vx, vy, yaw rate), got {self.command}")
+        self.added_mass_range = _pair("added_mass_range", self.added_mass_range, -3.0, 20.0)
+        self.motor_strength_range = _pair("motor_strength_range", self.motor_strength_range, 0.1, 3.0)
+        if self.joint_noise < 0:
+            raise ValueError(f"joint_noise must be >= 0, got {self.joint_noise}")
+        if self.spawn_margin < self.edge_margin:
+            raise ValueError("spawn_margin must be >= edge_margin")
+
+    @classmethod
+    def from_kwargs(cls, **kwargs: Any) -> TaskConfig:
+        names = {f.name for f in dataclasses.fields(cls)}
+        for key in kwargs:
+            if key not in names:
+                close = difflib.get_close_matches(key, names, n=1)
+                hint = f" (did you mean {close[0]!r}?)" if close else ""
+                raise TypeError(f"unknown env argument {key!r}{hint}")
+        return cls(**kwargs)
