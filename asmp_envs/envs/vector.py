@@ -19,6 +19,7 @@ from stable_baselines3.common.vec_env.base_vec_env import VecEnv
 
 from asmp_envs.envs.go1_env import action_space, observation_space
 from asmp_envs.envs.rendering import SceneRenderer
+from asmp_envs.sim.scene import PHYSICS_DT
 from asmp_envs.tasks.config import TaskConfig
 from asmp_envs.tasks.locomotion import Go1TerrainTask
 
@@ -49,7 +50,17 @@ class Go1VectorEnv(VectorEnv):
 
     metadata = {"render_modes": ["rgb_array"], "render_fps": 50, "autoreset_mode": AutoresetMode.SAME_STEP}
 
-    def __init__(self, num_envs: int = 256, render_mode: str | None = None, **kwargs: Any) -> None:
+    def __init__(
+        self,
+        num_envs: int = 256,
+        render_mode: str | None = None,
+        max_episode_steps: int | None = None,
+        **kwargs: Any,
+    ) -> None:
+        if max_episode_steps is not None:  # gym.make_vec passes the registered time limit
+            kwargs.setdefault(
+                "episode_length_s", max_episode_steps * PHYSICS_DT * kwargs.get("substeps", 4)
+            )
         self.config = TaskConfig.from_kwargs(**kwargs)
         self.task = Go1TerrainTask(num_envs, self.config)
         self.num_envs = num_envs
@@ -111,8 +122,8 @@ class Go1SB3VecEnv(VecEnv):
     ) -> None:
         self.config = TaskConfig.from_kwargs(**kwargs)
         self.task = Go1TerrainTask(num_envs, self.config)
-        super().__init__(num_envs, observation_space(), action_space())
         self.render_mode = render_mode
+        super().__init__(num_envs, observation_space(), action_space())
         self.info_keys = tuple(info_keys)
         self._renderer = SceneRenderer(self.task)
         self._actions: np.ndarray | None = None
@@ -130,7 +141,11 @@ class Go1SB3VecEnv(VecEnv):
         if not self._seeded:
             seed_task(self.task, ids, self._seeds)
             self._seeded = True
-        self.task.reset(ids, self._options or None)
+        plain = [i for i in ids if not self._options[i]]
+        self.task.reset(np.array(plain, dtype=int))
+        for i in ids:
+            if self._options[i]:
+                self.task.reset([i], self._options[i])
         self._reset_options()
         self.last_info = self.task.reset_info()
         return self.task.obs.copy()

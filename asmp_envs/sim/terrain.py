@@ -29,6 +29,10 @@ import mujoco
 import numpy as np
 
 TILE_PRIORITY = 1
+# Heightfield sample spacing (m). MuJoCo collides a foot with every triangle prism under it, so
+# a finer grid costs time (0.04 m ran at about half the speed of 0.1 m) without changing the
+# roughness the robot feels: the noise lattice is 0.1 m.
+HFIELD_SPACING = 0.1
 TERRAIN_CONTYPE, TERRAIN_CONAFFINITY = 0, 1
 
 
@@ -195,11 +199,11 @@ def add_terrain(spec: mujoco.MjSpec, world: TileWorld, texture_variants: int = 3
             tex.data = img.tobytes()
             mat = spec.add_material(name=f"mat_{name}_{v}")
             mat.textures[mujoco.mjtTextureRole.mjTEXROLE_RGB] = tex.name
-            mat.specular = 0.6 if name == "ice" else 0.1
-            mat.shininess = 0.8 if name == "ice" else 0.1
+            mat.specular = 0.3 if name == "ice" else 0.1
+            mat.shininess = 0.5 if name == "ice" else 0.1
 
     half = world.tile_size / 2
-    n_samples = int(round(world.tile_size / 0.04)) + 1
+    n_samples = int(round(world.tile_size / HFIELD_SPACING)) + 1
     for level_index, amplitude in enumerate(world.hfield_levels):
         for v in range(world.hfield_variants):
             data = roughness_heights(n_samples, world.tile_size, seed=(world.seed, level_index, v))

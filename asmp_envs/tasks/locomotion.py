@@ -206,7 +206,7 @@ class Go1TerrainTask:
         self.body_mass[ids, self.scene.trunk_body_id] = self._nominal_mass + self.added_mass[ids]
         ms = self.motor_strength[ids][:, None]
         self.gainprm[ids, :, 0] = self._nominal_gain * ms
-        self.biasprm[ids, :, 1:3] = self._nominal_bias[:, 1:3] * ms
+        self.biasprm[ids, :, 1:3] = self._nominal_bias[None, :, 1:3] * ms[..., None]
         self.forcerange[ids] = self._nominal_forcerange * ms[..., None]
         b.set_const(ids)
         self.qvel[ids] = 0.0

@@ -1,0 +1,260 @@
+"""Gymnasium / SB3 conformance, seeding, batched == single, rewards, errors, divergence."""
+
+import warnings
+
+import gymnasium as gym
+import numpy as np
+import pytest
+from gymnasium.utils.env_checker import check_env
+from stable_baselines3.common.env_checker import check_env as sb3_check_env
+
+from asmp_envs.envs import Go1Env, Go1SB3VecEnv, Go1VectorEnv
+from asmp_envs.registration import BASE_TASKS
+from asmp_envs.tasks.config import DEFAULT_REWARD_SCALES, TaskConfig
+from asmp_envs.tasks.locomotion import OBS_DIM, Go1TerrainTask
+
+ENV_IDS = list(BASE_TASKS)
+SMALL = {"tile_rows": 6, "tile_cols": 6}
+
+
+@pytest.mark.parametrize("env_id", ENV_IDS)
+def test_gymnasium_and_sb3_check_env(env_id):
+    with warnings.catch_warnings():
+        warnings.filterwarnings("ignore", message=".*Box observation space.*")
+        check_env(gym.make(env_id).unwrapped, skip_render_check=True)
+        sb3_check_env(gym.make(env_id), warn=False)
+
+
+@pytest.mark.parametrize("env_id", ENV_IDS)
+def test_make_with_no_arguments_and_reset_info_keys(env_id):
+    env = gym.make(env_id)
+    obs, info = env.reset(seed=1)
+    assert obs.shape == (OBS_DIM,)
+    _, _, _, _, step_info = env.step(env.action_space.sample())
+    assert set(info) == set(step_info)
+    for key in ("terrain_friction", "terrain_roughness", "foot_friction", "foot_tile", "displacement",
+                "base_lin_vel", "base_pos", "foot_pos", "foot_contact"):  # fmt: skip
+        assert key in info
+    for term in DEFAULT_REWARD_SCALES:
+        assert f"reward_{term}" in step_info
+    assert env.unwrapped.tile_geom_ids.shape == (256,)
+
+
+def _rollout(env, seed, steps=60):
+    obs, _ = env.reset(seed=seed)
+    rng = np.random.default_rng(seed)
+    out = [obs]
+    for _ in range(steps):
+        obs, *_ = env.step(0.3 * rng.uniform(-1, 1, 12))
+        out.append(obs)
+    return np.array(out)
+
+
+def test_same_seed_same_trajectory():
+    env = gym.make("Go1Terrain-v0", **SMALL)
+    a, b = _rollout(env, 3), _rollout(env, 3)
+    np.testing.assert_array_equal(a, b)
+    assert not np.array_equal(a, _rollout(env, 4))
+
+
+def test_batched_env_matches_single_envs():
+    n, seed, steps = 4, 10, 60
+    vec = gym.make_vec("Go1Terrain-v0", num_envs=n, **SMALL)
+    assert isinstance(vec, Go1VectorEnv)
+    singles = [gym.make("Go1Terrain-v0", **SMALL) for _ in range(n)]
+    vobs, vinfo = vec.reset(seed=seed)
+    sobs = np.array([e.reset(seed=seed + i)[0] for i, e in enumerate(singles)])
+    np.testing.assert_allclose(vobs, sobs, rtol=0, atol=1e-12)
+    rng = np.random.default_rng(0)
+    for _ in range(steps):
+        actions = 0.3 * rng.uniform(-1, 1, (n, 12))
+        vobs, vrew, vterm, vtrunc, vinfo = vec.step(actions)
+        results = [e.step(a) for e, a in zip(singles, actions, strict=True)]
+        assert not vterm.any() and not vtrunc.any()
+        np.testing.assert_allclose(vobs, np.array([r[0] for r in results]), rtol=0, atol=1e-12)
+        np.testing.assert_allclose(vrew, [r[1] for r in results], rtol=0, atol=1e-12)
+        np.testing.assert_allclose(vinfo["terrain_friction"], [r[4]["terrain_friction"] for r in results])
+
+
+def test_every_reward_term_fires_in_a_random_rollout_and_total_is_the_combination():
+    fired = dict.fromkeys(DEFAULT_REWARD_SCALES, False)
+    for combination in ("positive_exp", "sum", "clip"):
+        task = Go1TerrainTask(64, TaskConfig(reward_combination=combination, **SMALL))
+        task.seed(range(64), [np.random.default_rng(i) for i in range(64)])
+        task.reset()
+        rng = np.random.default_rng(0)
+        for _ in range(40):
+            _, reward, _, _, info = task.step(rng.uniform(-1, 1, (64, 12)))
+            scaled = {t: info[f"reward_{t}"] for t in DEFAULT_REWARD_SCALES}
+            for t, v in scaled.items():
+                fired[t] |= bool(np.any(v != 0))
+                assert np.all(np.sign(v) * np.sign(DEFAULT_REWARD_SCALES[t]) >= 0), t
+            pos = sum(v for t, v in scaled.items() if DEFAULT_REWARD_SCALES[t] > 0)
+            neg = sum(v for t, v in scaled.items() if DEFAULT_REWARD_SCALES[t] < 0)
+            expected = {
+                "positive_exp": pos * np.exp(neg / 0.02),
+                "sum": pos + neg,
+                "clip": np.maximum(pos + neg, 0),
+            }[combination]
+            ok = ~info["diverged"]
+            np.testing.assert_allclose(reward[ok], expected[ok], rtol=1e-12, atol=1e-15)
+    assert all(fired.values()), {t: f for t, f in fired.items() if not f}
+
+
+def test_every_reward_term_fires_in_a_constructed_state():
+    task = Go1TerrainTask(1, TaskConfig(command=(1.0, 0.0, 0.5), **SMALL))
+    task.seed([0], [np.random.default_rng(0)])
+    task.reset()
+    # Lying on its side, low: hips/thighs touch the ground; joints past their soft limits;
+    # moving; different consecutive actions.
+    task.qpos[0, 2] = 0.1
+    task.qpos[0, 3:7] = [np.cos(0.7), np.sin(0.7), 0, 0]
+    task.qpos[0, 7:] = task.soft_upper + 0.05
+    task.qvel[0, :] = 0.5
+    task.batch.forward()
+    task.action[:] = 0.5
+    task.last_action[:] = -0.5
+    task.last_last_action[:] = 0.2
+    task.gait_phase[:] = 0.3
+    terms = task._reward_terms(task._kinematics())
+    for name, value in terms.items():
+        assert value[0] != 0, name
+    assert terms["collision"][0] >= 1
+    np.testing.assert_allclose(terms["action_rate"], 12 * 1.0**2)
+    np.testing.assert_allclose(terms["action_smoothness"], 12 * (0.5 + 1.0 + 0.2) ** 2)
+    np.testing.assert_allclose(terms["dof_pos_limits"], 12 * 0.05)
+
+
+def test_desired_contact_is_a_smoothed_trot():
+    task = Go1TerrainTask(1, TaskConfig(**SMALL))
+    phase = np.linspace(0, 1, 200, endpoint=False)
+    _, kappa = task.desired_contact(phase)
+    # FR and RL in phase, FL and RR in anti-phase; stance first half of each foot's cycle
+    np.testing.assert_allclose(kappa[:, 0], kappa[:, 3])
+    np.testing.assert_allclose(kappa[:, 1], kappa[:, 2])
+    assert kappa[50, 0] > 0.99 and kappa[150, 0] < 0.01
+    assert kappa[50, 1] < 0.01 and kappa[150, 1] > 0.99
+
+
+@pytest.mark.parametrize(
+    "kwargs, match",
+    [
+        ({"friction_range": (-0.1, 1.0)}, "friction_range"),
+        ({"tile_layout": [["ice", "lava"]]}, "unknown terrain type 'lava'"),
+        ({"roughness_levels": [-0.01]}, "roughness_levels"),
+        ({"reward_combination": "product"}, "reward_combination"),
+        ({"reward_scales": {"speed": 1.0}}, "unknown reward terms"),
+        ({"gait_frequency": 0}, "gait_frequency"),
+    ],
+)
+def test_bad_kwargs_raise_clear_errors(kwargs, match):
+    with pytest.raises(ValueError, match=match):
+        gym.make("Go1Terrain-v0", **kwargs)
+
+
+def test_unknown_kwarg_suggests_the_closest():
+    with pytest.raises(TypeError, match="did you mean 'friction_range'"):
+        gym.make("Go1Terrain-v0", friction_rang=(1, 2))
+
+
+def test_bad_actions_raise():
+    env = gym.make("Go1Friction-v0", **SMALL).unwrapped
+    env.reset(seed=0)
+    with pytest.raises(ValueError, match="shape"):
+        env.step(np.zeros(11))
+    with pytest.raises(ValueError, match="finite"):
+        env.step(np.full(12, np.nan))
+    vec = Go1VectorEnv(num_envs=3, **SMALL)
+    vec.reset(seed=0)
+    bad = np.zeros((3, 12))
+    bad[1, 4] = np.inf
+    with pytest.raises(ValueError, match=r"robot\(s\) \[1\]"):
+        vec.step(bad)
+
+
+def test_nan_in_one_robot_resets_it_and_leaves_the_others_bit_for_bit():
+    def make():
+        env = Go1VectorEnv(num_envs=4, **SMALL)
+        env.reset(seed=5)
+        return env
+
+    ref, hit = make(), make()
+    rng = np.random.default_rng(1)
+    actions = [0.2 * rng.uniform(-1, 1, (4, 12)) for _ in range(30)]
+    for t, a in enumerate(actions):
+        if t == 10:
+            hit.task.qpos[2, 9] = np.nan
+        obs_r, _, _, _, info_r = ref.step(a)
+        obs_h, _, _, trunc_h, info_h = hit.step(a)
+        others = [0, 1, 3]
+        np.testing.assert_array_equal(obs_r[others], obs_h[others])
+        np.testing.assert_array_equal(ref.task.qpos[others], hit.task.qpos[others])
+        if t == 10:
+            assert info_h["diverged"].tolist() == [False, False, True, False]
+            assert trunc_h[2] and info_h["num_diverged"][0] == 1
+            assert np.isfinite(info_h["final_obs"]).all()
+        assert np.isfinite(obs_h).all()
+    assert hit.task.num_diverged == 1 and ref.task.num_diverged == 0
+
+
+def test_gymnasium_vector_env_same_step_autoreset():
+    env = gym.make_vec("Go1Friction-v0", num_envs=8, episode_length_s=0.2, **SMALL)
+    assert env.metadata["autoreset_mode"] == gym.vector.AutoresetMode.SAME_STEP
+    env.reset(seed=0)
+    for _ in range(10):
+        obs, _, term, trunc, info = env.step(np.zeros((8, 12)))
+    assert trunc.all()
+    assert info["_final_obs"].all() and info["final_obs"].shape == (8, OBS_DIM)
+    assert not np.array_equal(info["final_obs"], obs)
+
+
+def test_sb3_vec_env_trains_ppo():
+    from stable_baselines3 import PPO
+
+    env = Go1SB3VecEnv(num_envs=16, seed=0, episode_length_s=0.3, **SMALL)
+    model = PPO("MlpPolicy", env, n_steps=8, batch_size=64, n_epochs=1, verbose=0, seed=0)
+    model.learn(256)
+    obs = env.reset()
+    _, _, dones, infos = env.step(np.zeros((16, 12)))
+    assert obs.shape == (16, OBS_DIM) and len(infos) == 16
+    for _ in range(20):
+        _, _, dones, infos = env.step(np.zeros((16, 12)))
+        if dones.any():
+            i = int(np.flatnonzero(dones)[0])
+            assert infos[i]["terminal_observation"].shape == (OBS_DIM,)
+            assert infos[i]["TimeLimit.truncated"] is True
+            break
+    else:
+        raise AssertionError("no episode ended")
+
+
+def test_set_command_and_fixed_command():
+    env = Go1Env(command=(1.0, 0.0, 0.0), **SMALL)
+    obs, info = env.reset(seed=0)
+    np.testing.assert_allclose(obs[44:47], [1, 0, 0])
+    env.set_command([0.2, 0.1, -0.3])
+    obs, *_ = env.step(np.zeros(12))
+    np.testing.assert_allclose(obs[44:47], [0.2, 0.1, -0.3])
+
+
+def test_rgb_array_render_headless():
+    env = gym.make("Go1Friction-v0", render_mode="rgb_array", **SMALL)
+    env.reset(seed=0)
+    img = env.render()
+    assert img.shape == (480, 640, 3) and img.dtype == np.uint8 and img.std() > 10
+    env.close()
+
+
+def test_displacement_integrates_to_the_base_path():
+    env = Go1Env(command=(1.0, 0, 0), **SMALL)
+    _, info = env.reset(seed=2)
+    start, yaw = info["base_pos"][:2].copy(), info["base_yaw"]
+    pos = start.copy()
+    rng = np.random.default_rng(0)
+    for _ in range(50):
+        _, _, _, _, info = env.step(0.3 * rng.uniform(-1, 1, 12))
+        c, s = np.cos(yaw), np.sin(yaw)
+        d = info["displacement"]
+        pos += [c * d[0] - s * d[1], s * d[0] + c * d[1]]
+        yaw = info["base_yaw"]
+    np.testing.assert_allclose(pos, info["base_pos"][:2], atol=1e-9)

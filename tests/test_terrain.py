@@ -1,0 +1,132 @@
+"""Friction really governs the foot contact; tiles, layouts and roughness are what they say."""
+
+import mujoco
+import numpy as np
+import pytest
+
+from asmp_envs.sim import go1
+from asmp_envs.sim.scene import build_scene
+from asmp_envs.sim.terrain import TERRAIN_TYPES, TYPE_NAMES, make_tile_world
+from asmp_envs.tasks.config import TaskConfig
+from asmp_envs.tasks.locomotion import Go1TerrainTask
+
+
+def _foot_contact_mu(task, sim):
+    """(tile geom, μ) of every foot-tile contact of one simulation, read from data.contact."""
+    m = task.batch.get_model(sim)
+    d = task.batch.get_data(sim)
+    mujoco.mj_forward(m, d)
+    feet = set(task.scene.foot_geom_ids.tolist())
+    tiles = set(task.scene.tile_geom_ids.tolist())
+    out = []
+    for c in d.contact[: d.ncon]:
+        g = set(c.geom.tolist())
+        if g & feet and g & tiles:
+            out.append(((g & tiles).pop(), c.friction[0]))
+    return out
+
+
+def test_effective_contact_mu_equals_tile_mu_for_every_type():
+    layout = [list(TYPE_NAMES)]
+    task = Go1TerrainTask(
+        len(TYPE_NAMES),
+        TaskConfig(tile_layout=layout, friction_source="type", spawn_margin=1.0, edge_margin=0.1, tile_size=3.0),
+    )
+    task.seed(range(task.num_robots), [np.random.default_rng(i) for i in range(task.num_robots)])
+    for i in range(task.num_robots):
+        task.reset([i], {"spawn_xy": task.world.tile_centers[i]})
+    for _ in range(10):
+        task.step(np.zeros((task.num_robots, 12)), autoreset=False)
+    for i, name in enumerate(TYPE_NAMES):
+        contacts = _foot_contact_mu(task, i)
+        assert len(contacts) >= 3, name
+        for geom, mu in contacts:
+            assert geom == task.scene.tile_geom_ids[i]
+            assert mu == pytest.approx(TERRAIN_TYPES[name].friction), name
+
+
+def test_per_robot_sampled_friction_reaches_the_contact():
+    task = Go1TerrainTask(3, TaskConfig(tile_rows=4, tile_cols=4, spawn_margin=1.5))
+    task.seed(range(3), [np.random.default_rng(i) for i in range(3)])
+    task.reset()
+    task.step(np.zeros((3, 12)), autoreset=False)
+    _, _, _, _, info = task.step(np.zeros((3, 12)), autoreset=False)
+    mus = []
+    for i in range(3):
+        for geom, mu in _foot_contact_mu(task, i):
+            tile = int(np.flatnonzero(task.scene.tile_geom_ids == geom)[0])
+            assert mu == pytest.approx(task.tile_friction[i, tile])
+            mus.append(mu)
+        assert 0.25 <= info["terrain_friction"][i] <= 3.0
+    assert len(set(np.round(mus, 6))) > 1  # robots really differ
+
+
+def _slide_on_slope(mu, slope_deg=30.0, seconds=1.0):
+    """A block of foot material on a tile of friction mu, on a slope (gravity tilted)."""
+
+    def block(spec, trunk):
+        body = spec.worldbody.add_body(name="block", pos=[0, 0, 0.051])
+        body.add_freejoint()
+        g = body.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.05, 0.05, 0.05], mass=1.0)
+        g.contype, g.conaffinity, g.priority = go1.ROBOT_CONTYPE, go1.ROBOT_CONAFFINITY, 0
+        g.friction = [1.0, 0.02, 0.01]  # foot material; the tile's priority must win
+
+    scene = build_scene(make_tile_world(rows=1, cols=1, tile_size=20.0, layout=[["dirt"]]), block)
+    m = scene.model
+    m.geom_friction[scene.tile_geom_ids[0], 0] = mu
+    a = np.deg2rad(slope_deg)
+    m.opt.gravity[:] = [9.81 * np.sin(a), 0, -9.81 * np.cos(a)]  # a slope rising towards -x
+    d = mujoco.MjData(m)
+    d.qpos[2] = 3.0  # the robot hangs out of the way
+    jb = m.joint(m.body("block").jntadr[0]).qposadr[0]
+    d.qpos[jb : jb + 3] = [0, 0, 0.05]
+    x0 = d.qpos[jb]
+    for _ in range(int(seconds / m.opt.timestep)):
+        mujoco.mj_step(m, d)
+    return abs(d.qpos[jb] - x0)
+
+
+def test_slope_slip_depends_on_friction():
+    assert _slide_on_slope(3.0) < 0.01
+    assert _slide_on_slope(0.25) > 0.5
+
+
+def test_explicit_layout_and_roughness_grid():
+    world = make_tile_world(layout=[["ice", "grass"], ["brick", "gravel"]], roughness=[[0, 0.02], [0.04, 0]])
+    assert world.rows == world.cols == 2
+    np.testing.assert_allclose(world.type_frictions(), [0.25, 3.0, 2.08, 1.17])
+    assert (world.hfield_of_tile >= 0).sum() == 2
+    scene = build_scene(world)
+    m = scene.model
+    assert m.geom_type[scene.tile_geom_ids[1]] == mujoco.mjtGeom.mjGEOM_HFIELD
+    assert m.geom_type[scene.tile_geom_ids[0]] == mujoco.mjtGeom.mjGEOM_BOX
+    d = mujoco.MjData(m)
+    d.qpos[0:3] = [10, 10, 3]  # the robot out of the rays' way
+    mujoco.mj_forward(m, d)
+    # heights under the rough tile span about its roughness; the flat one is level at 0
+    hs = []
+    for x in np.linspace(0.1, 1.9, 25):
+        for y in np.linspace(-1.9, -0.1, 25):
+            geomid = np.array([-1], dtype=np.int32)
+            dist = mujoco.mj_ray(m, d, np.array([x, y, 1.0]), np.array([0, 0, -1.0]), None, 1, -1, geomid)
+            hs.append(1.0 - dist)
+    assert 0.012 < np.ptp(hs) <= 0.02 + 1e-6
+    assert abs(np.mean(hs)) < 0.006
+
+
+def test_tile_at_and_reset_options():
+    task = Go1TerrainTask(2, TaskConfig(tile_rows=3, tile_cols=3, spawn_margin=1.0, edge_margin=0.5))
+    task.seed([0, 1], [np.random.default_rng(0), np.random.default_rng(1)])
+    grid = [["ice", "grass", "ice"], ["brick", "dirt", "ice"], ["ice", "ice", "pavement"]]
+    task.reset(options={"tile_types": grid, "spawn_xy": [0.0, 0.0]})
+    assert task.world.tile_at(np.array([0.0, 0.0])) == 4
+    np.testing.assert_allclose(task.tile_friction[:, 4], 0.8)
+    task.reset([1], options={"tile_friction": 0.6})
+    np.testing.assert_allclose(task.tile_friction[1], 0.6)
+    _, _, _, _, info = task.step(np.zeros((2, 12)), autoreset=False)
+    assert info["terrain_friction"][0] == pytest.approx(0.8)
+    assert (info["foot_tile"][0] == 4).all()
+    with pytest.raises(ValueError, match="unknown terrain type"):
+        task.reset(options={"tile_types": [["lava"] * 3] * 3})
+    with pytest.raises(ValueError, match="unknown reset options"):
+        task.reset(options={"friction": 1.0})
