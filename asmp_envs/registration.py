@@ -18,6 +18,11 @@ BASE_TASKS: dict[str, dict] = {
 
 
 def register_envs() -> None:
+    register_base_envs()
+    register_asmp_envs()
+
+
+def register_base_envs() -> None:
     for env_id, kwargs in BASE_TASKS.items():
         if env_id in gym.registry:
             continue
@@ -27,4 +32,26 @@ def register_envs() -> None:
             vector_entry_point="asmp_envs.envs.vector:Go1VectorEnv",
             max_episode_steps=MAX_EPISODE_STEPS,
             kwargs=dict(kwargs),
+        )
+
+
+# The paper's variants, all on Go1Terrain-v0 so that their estimates compare (Figure 6 ablation).
+ASMP_VARIANTS: dict[str, dict] = {
+    "ASMP-Go1-NoSE-v0": {"variant": "nose", "targets": ["friction", "roughness"]},
+    "ASMP-Go1-Passive-v0": {"variant": "passive", "targets": ["friction", "roughness"]},
+    "ASMP-Go1-Active-v0": {"variant": "active", "targets": ["friction"]},
+    "ASMP-Go1-ActiveRoughness-v0": {"variant": "active", "targets": ["roughness"]},
+    "ASMP-Go1-ActiveJoint-v0": {"variant": "active", "targets": ["friction", "roughness"]},
+}
+
+
+def register_asmp_envs() -> None:
+    for env_id, kwargs in ASMP_VARIANTS.items():
+        if env_id in gym.registry:
+            continue
+        gym.register(
+            id=env_id,
+            entry_point="asmp_envs.estimation.wrappers:make_asmp_env",
+            max_episode_steps=MAX_EPISODE_STEPS,
+            kwargs={**BASE_TASKS["Go1Terrain-v0"], **kwargs},
         )

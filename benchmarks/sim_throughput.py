@@ -124,7 +124,9 @@ def main() -> None:
         "feet_only_contacts": feet,
         "cost_of_collision_set": 1 - full / feet,
     }
-    print(f"bare Batch.step, flat: {full:,.0f} physics steps/s with our collision set, {feet:,.0f} feet-only")
+    print(
+        f"bare Batch.step, flat: {full:,.0f} physics steps/s with our collision set, {feet:,.0f} feet-only"
+    )
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=2) + "\n")
     print(f"wrote {args.out}")

@@ -7,8 +7,8 @@ from typing import TYPE_CHECKING
 import mujoco
 import numpy as np
 
-from asmp_envs.sim.scene import OVERHEAD_CAMERA, TRACKING_CAMERA
 from asmp_envs.sim.go1 import ROBOT_CAMERA
+from asmp_envs.sim.scene import OVERHEAD_CAMERA, TRACKING_CAMERA
 
 if TYPE_CHECKING:
     from asmp_envs.tasks.locomotion import Go1TerrainTask

@@ -48,7 +48,11 @@ class Go1VectorEnv(VectorEnv):
     the step's info, and ``info['_final_obs']`` the mask of robots that finished.
     """
 
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 50, "autoreset_mode": AutoresetMode.SAME_STEP}
+    metadata = {
+        "render_modes": ["rgb_array"],
+        "render_fps": 50,
+        "autoreset_mode": AutoresetMode.SAME_STEP,
+    }
 
     def __init__(
         self,
@@ -77,18 +81,24 @@ class Go1VectorEnv(VectorEnv):
         mask = options.pop("reset_mask", None)
         ids = np.arange(self.num_envs) if mask is None else np.flatnonzero(mask)
         if seed is not None or self._np_random is None:
-            seed_task(self.task, ids, _seeds(seed, len(ids)) if seed is not None else [None] * len(ids))
+            seed_task(
+                self.task, ids, _seeds(seed, len(ids)) if seed is not None else [None] * len(ids)
+            )
             self._np_random, _ = seeding.np_random(seed if isinstance(seed, int) else None)
         self.task.reset(ids, options)
         return self.task.obs.copy(), self.task.reset_info()
 
     def step(self, actions):
-        obs, reward, terminated, truncated, info = self.task.step(np.asarray(actions), autoreset=True)
+        obs, reward, terminated, truncated, info = self.task.step(
+            np.asarray(actions), autoreset=True
+        )
         done = terminated | truncated
         if done.any():
             info["_final_obs"] = done
             info["_final_info"] = done
-            info["final_info"] = {k: v for k, v in info.items() if not k.startswith(("final", "_final"))}
+            info["final_info"] = {
+                k: v for k, v in info.items() if not k.startswith(("final", "_final"))
+            }
         return obs, reward, terminated, truncated, info
 
     def set_command(self, ids, command) -> None:

@@ -69,9 +69,7 @@ KD = 0.5
 # Default (stance) pose, FR FL RR RL x (hip, thigh, calf). Hip sign mirrors left and right.
 DEFAULT_POSE = np.array([0.1, 0.9, -1.8, -0.1, 0.9, -1.8, 0.1, 0.9, -1.8, -0.1, 0.9, -1.8])
 # Trunk height above flat ground in the default pose with the feet touching (computed below).
-NOMINAL_HEIGHT = float(
-    THIGH_LENGTH * np.cos(0.9) + CALF_LENGTH * np.cos(0.9 - 1.8) + FOOT_RADIUS
-)
+NOMINAL_HEIGHT = float(THIGH_LENGTH * np.cos(0.9) + CALF_LENGTH * np.cos(0.9 - 1.8) + FOOT_RADIUS)
 
 JOINT_LOWER = np.array([JOINT_RANGE[j][0] for _ in LEGS for j in JOINTS_PER_LEG])
 JOINT_UPPER = np.array([JOINT_RANGE[j][1] for _ in LEGS for j in JOINTS_PER_LEG])

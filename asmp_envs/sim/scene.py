@@ -66,7 +66,11 @@ def build_scene(
     sky.rgb1 = [0.55, 0.7, 0.9]
     sky.rgb2 = [0.1, 0.15, 0.25]
     spec.worldbody.add_light(
-        name="sun", pos=[0, 0, 20], dir=[0.3, 0.2, -1], type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL, castshadow=1
+        name="sun",
+        pos=[0, 0, 20],
+        dir=[0.3, 0.2, -1],
+        type=mujoco.mjtLightType.mjLIGHT_DIRECTIONAL,
+        castshadow=1,
     )
 
     tile_names = add_terrain(spec, world)

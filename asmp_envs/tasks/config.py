@@ -94,11 +94,15 @@ class TaskConfig:
         if self.friction_range[0] <= 0:
             raise ValueError(f"friction_range must be > 0, got {self.friction_range}")
         if self.friction_source not in ("uniform", "type"):
-            raise ValueError(f"friction_source must be 'uniform' or 'type', got {self.friction_source!r}")
+            raise ValueError(
+                f"friction_source must be 'uniform' or 'type', got {self.friction_source!r}"
+            )
         if self.roughness_levels is not None:
             self.roughness_levels = tuple(float(x) for x in self.roughness_levels)
             if any(not (0 <= x <= 0.2) for x in self.roughness_levels):
-                raise ValueError(f"roughness_levels must lie in [0, 0.2] m, got {self.roughness_levels}")
+                raise ValueError(
+                    f"roughness_levels must lie in [0, 0.2] m, got {self.roughness_levels}"
+                )
         if self.tile_layout is not None:
             for name in (n for row in self.tile_layout for n in row):
                 if name not in TERRAIN_TYPES:
@@ -118,7 +122,9 @@ class TaskConfig:
             if not float(getattr(self, name)) > 0:
                 raise ValueError(f"{name} must be > 0, got {getattr(self, name)}")
         if not 0 < self.gait_stance_fraction < 1:
-            raise ValueError(f"gait_stance_fraction must be in (0, 1), got {self.gait_stance_fraction}")
+            raise ValueError(
+                f"gait_stance_fraction must be in (0, 1), got {self.gait_stance_fraction}"
+            )
         if not 0 < self.soft_joint_limit <= 1:
             raise ValueError(f"soft_joint_limit must be in (0, 1], got {self.soft_joint_limit}")
         if len(self.gait_phase_offsets) != 4:
@@ -139,9 +145,13 @@ class TaskConfig:
         if self.command is not None:
             self.command = tuple(float(c) for c in self.command)
             if len(self.command) != 3 or not all(math.isfinite(c) for c in self.command):
-                raise ValueError(f"command must be 3 finite numbers (vx, vy, yaw rate), got {self.command}")
+                raise ValueError(
+                    f"command must be 3 finite numbers (vx, vy, yaw rate), got {self.command}"
+                )
         self.added_mass_range = _pair("added_mass_range", self.added_mass_range, -3.0, 20.0)
-        self.motor_strength_range = _pair("motor_strength_range", self.motor_strength_range, 0.1, 3.0)
+        self.motor_strength_range = _pair(
+            "motor_strength_range", self.motor_strength_range, 0.1, 3.0
+        )
         if self.joint_noise < 0:
             raise ValueError(f"joint_noise must be >= 0, got {self.joint_noise}")
         if self.spawn_margin < self.edge_margin:

@@ -1,0 +1,193 @@
+"""The No-SE / Passive-SE / Active-SE variants as wrappers around the locomotion env.
+
+``EstimatorVecEnv`` wraps the batched SB3 env for training (and records the estimator's
+training data); ``EstimatorWrapper`` wraps one ``Go1Env`` for ``gym.make``. Both run
+``ConcurrentEstimation``, so their observations, estimates and rewards are the same code.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+from gymnasium import spaces
+from stable_baselines3.common.vec_env import VecEnvWrapper
+
+from asmp_envs.envs.go1_env import Go1Env
+from asmp_envs.envs.vector import Go1SB3VecEnv
+from asmp_envs.estimation.concurrent import ConcurrentEstimation, EstimationConfig
+from asmp_envs.estimation.estimator import ESTIMATE_NAMES, Estimator, estimator_from_checkpoint
+from asmp_envs.tasks.locomotion import OBS_DIM
+
+ESTIMATION_KWARGS = (
+    "variant",
+    "targets",
+    "history_length",
+    "reward_scale",
+    "reward_form",
+    "reward_sigma",
+)
+
+
+def policy_observation_space(cfg: EstimationConfig) -> spaces.Box:
+    dim = OBS_DIM + (len(ESTIMATE_NAMES) if cfg.observes_estimate else 0)
+    return spaces.Box(-np.inf, np.inf, shape=(dim,), dtype=np.float64)
+
+
+def make_estimator(cfg: EstimationConfig, estimator_path: str | None, seed: int = 0) -> Estimator:
+    """A fresh estimator (seeded) or one loaded from a checkpoint that must match ``cfg``."""
+    if estimator_path:
+        est, _ = estimator_from_checkpoint(
+            estimator_path, cfg.variant, cfg.targets, cfg.history_length
+        )
+        return est
+    import torch
+
+    with torch.random.fork_rng():
+        torch.manual_seed(seed)
+        return Estimator(cfg.history_length)
+
+
+class EstimatorVecEnv(VecEnvWrapper):
+    """Batched variant wrapper over ``Go1SB3VecEnv``.
+
+    ``last_info`` (the base env's batched info) gains ``estimate``, ``estimation_error`` and, for
+    Active-SE, ``reward_estimation``. With ``recorder`` set (an ``EstimatorTrainer``), every step's
+    (history, target) pair goes to the estimator's training data.
+    """
+
+    def __init__(self, venv: Go1SB3VecEnv, cfg: EstimationConfig, estimator: Estimator) -> None:
+        if not isinstance(venv, Go1SB3VecEnv):
+            raise TypeError(f"EstimatorVecEnv wraps a Go1SB3VecEnv, got {type(venv).__name__}")
+        super().__init__(venv, observation_space=policy_observation_space(cfg))
+        self.cfg = cfg
+        self.estimation = ConcurrentEstimation(venv.num_envs, cfg, estimator)
+        self.recorder = None
+
+    @property
+    def estimator(self) -> Estimator:
+        return self.estimation.estimator
+
+    @property
+    def last_info(self) -> dict[str, np.ndarray]:
+        return self.venv.last_info
+
+    def reset(self) -> np.ndarray:
+        obs = self.venv.reset()
+        self.estimation.reset(np.arange(self.num_envs), obs)
+        return self.estimation.policy_obs(obs)
+
+    def step_wait(self):
+        obs, reward, dones, infos = self.venv.step_wait()
+        info = self.venv.last_info
+        final = obs.copy()
+        ended = np.flatnonzero(dones)
+        if len(ended):
+            final[ended] = info["final_obs"][ended]
+        est = self.estimation.push(final)
+        task = self.venv.task
+        target, total, extra = self.estimation.score(info, task.cfg, task.dt)
+        if total is not None:
+            total[info["diverged"]] = 0.0
+            reward = total.astype(np.float32)
+        info.update(extra)
+        if self.recorder is not None:
+            self.recorder.record(self.estimation.history, target, info["diverged"])
+        if len(ended):
+            terminal = self.estimation.policy_obs(final[ended], est[ended])
+            for k, i in enumerate(ended):
+                infos[i]["terminal_observation"] = terminal[k]
+            self.estimation.reset(ended, obs[ended])
+        return self.estimation.policy_obs(obs), reward, dones, infos
+
+
+class EstimatorWrapper(gym.Wrapper, gym.utils.RecordConstructorArgs):
+    """Single-env variant wrapper: the N = 1 view of ``EstimatorVecEnv``.
+
+    Example:
+        >>> import gymnasium as gym
+        >>> import asmp_envs
+        >>> env = gym.make("ASMP-Go1-Active-v0")
+        >>> obs, info = env.reset(seed=0)
+        >>> obs.shape
+        (52,)
+        >>> obs, reward, terminated, truncated, info = env.step(env.action_space.sample())
+        >>> sorted(k for k in info if k.startswith("estimat"))
+        ['estimate', 'estimation_error', 'estimation_error_all', 'estimation_target']
+        >>> info["estimate"].shape
+        (7,)
+    """
+
+    def __init__(
+        self,
+        env: gym.Env,
+        variant: str = "active",
+        targets: tuple[str, ...] | list[str] = ("friction",),
+        estimator_path: str | None = None,
+        history_length: int = 30,
+        reward_scale: float = -0.3,
+        reward_form: str = "squared",
+        reward_sigma: float = 1.0,
+    ) -> None:
+        gym.utils.RecordConstructorArgs.__init__(
+            self, variant=variant, targets=list(targets), estimator_path=estimator_path,
+            history_length=history_length, reward_scale=reward_scale, reward_form=reward_form,
+            reward_sigma=reward_sigma,
+        )  # fmt: skip
+        gym.Wrapper.__init__(self, env)
+        self.cfg = EstimationConfig(
+            variant, tuple(targets), history_length, reward_scale, reward_form, reward_sigma
+        )
+        self.estimation = ConcurrentEstimation(
+            1, self.cfg, make_estimator(self.cfg, estimator_path)
+        )
+        self.observation_space = policy_observation_space(self.cfg)
+
+    @property
+    def estimator(self) -> Estimator:
+        return self.estimation.estimator
+
+    def reset(self, *, seed: int | None = None, options: dict | None = None):
+        obs, info = self.env.reset(seed=seed, options=options)
+        self.estimation.reset(np.array([0]), obs[None])
+        info = dict(info)
+        info["estimate"] = self.estimation.estimate[0].copy()
+        return self.estimation.policy_obs(obs[None])[0], info
+
+    def step(self, action):
+        obs, reward, terminated, truncated, info = self.env.step(action)
+        self.estimation.push(obs[None])
+        task = self.env.unwrapped.task
+        batched = {k: np.asarray(v)[None] for k, v in info.items()}
+        _, total, extra = self.estimation.score(batched, task.cfg, task.dt)
+        if total is not None and not info["diverged"]:
+            reward = float(total[0])
+        info = dict(info)
+        for k, v in extra.items():
+            info[k] = v[0].item() if np.ndim(v[0]) == 0 else v[0]
+        return self.estimation.policy_obs(obs[None])[0], reward, terminated, truncated, info
+
+
+def make_asmp_env(
+    variant: str = "active",
+    targets: tuple[str, ...] | list[str] = ("friction",),
+    estimator_path: str | None = None,
+    history_length: int = 30,
+    reward_scale: float = -0.3,
+    reward_form: str = "squared",
+    reward_sigma: float = 1.0,
+    **task_kwargs: Any,
+) -> gym.Env:
+    """Entry point of the ``ASMP-Go1-*`` ids: ``Go1Env(**task_kwargs)`` in an ``EstimatorWrapper``."""
+    return EstimatorWrapper(
+        Go1Env(**task_kwargs), variant, targets, estimator_path, history_length, reward_scale,
+        reward_form, reward_sigma,
+    )  # fmt: skip
+
+
+def split_kwargs(kwargs: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
+    """(estimation kwargs, task kwargs) of an ``ASMP-Go1-*`` id's kwargs."""
+    est = {k: v for k, v in kwargs.items() if k in ESTIMATION_KWARGS}
+    task = {k: v for k, v in kwargs.items() if k not in ESTIMATION_KWARGS and k != "estimator_path"}
+    return est, task

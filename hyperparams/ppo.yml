@@ -1,0 +1,46 @@
+# PPO for the batched Go1 (rl-baselines3-zoo format, keys are env ids).
+#
+# From the paper's Appendix: gamma 0.99, lambda 0.95, clip 0.2, 21 steps per rollout, 5 epochs,
+# 4 minibatches, entropy 0.01, value coefficient 1.0, lr 1e-3, Adam, reward normalisation.
+# Adapted for 2 CPU cores: 1024 robots in one batched env (n_envs: 1 is rl-zoo3's placeholder
+# env, replaced by zoo.hooks.batched_env), so a rollout is 21 x 1024 = 21504 steps and a
+# minibatch 5376; the networks are 128-128 ELU (the 512-256-128 of legged_gym runs at a quarter of
+# the speed here, GUIDE §2); lr decays linearly 1e-3 -> 0; initial action std 0.5.
+default: &go1
+  n_envs: 1
+  n_timesteps: !!float 2e7
+  policy: 'MlpPolicy'
+  n_steps: 21
+  batch_size: 5376
+  n_epochs: 5
+  gamma: 0.99
+  gae_lambda: 0.95
+  clip_range: 0.2
+  ent_coef: 0.01
+  vf_coef: 1.0
+  learning_rate: lin_1e-3
+  max_grad_norm: 1.0
+  normalize: "{'norm_obs': True, 'norm_reward': True, 'gamma': 0.99}"
+  policy_kwargs: "dict(net_arch=dict(pi=[128, 128], vf=[128, 128]), activation_fn=nn.ELU, log_std_init=-0.69)"
+  vec_env_wrapper:
+    - zoo.hooks.batched_env:
+        num_envs: 1024
+        eval_num_envs: 16
+
+Go1Friction-v0: *go1
+Go1Roughness-v0: *go1
+Go1Terrain-v0: *go1
+
+asmp: &asmp
+  <<: *go1
+  callback:
+    - asmp_envs.estimation.training.EstimatorCallback:
+        epochs: 2
+        batch_size: 4096
+        heldout_every: 8
+
+ASMP-Go1-NoSE-v0: *asmp
+ASMP-Go1-Passive-v0: *asmp
+ASMP-Go1-Active-v0: *asmp
+ASMP-Go1-ActiveRoughness-v0: *asmp
+ASMP-Go1-ActiveJoint-v0: *asmp

@@ -1,0 +1,67 @@
+"""Hooks that rl-zoo3's YAML names: they put the batched simulator under SB3.
+
+``vec_env_wrapper: [zoo.hooks.batched_env: {num_envs: 1024}]`` replaces the one-env
+``DummyVecEnv`` that rl-zoo3 builds (``n_envs: 1``) with ``Go1SB3VecEnv`` stepping
+``num_envs`` robots on ``mujoco.batch``, wrapped for the env id's ASMP variant and monitored in
+the run folder. Because it is a plain ``vec_env_wrapper``, ``python -m rl_zoo3.train`` with our
+YAML trains the same thing as ``python -m zoo.train``.
+"""
+
+from __future__ import annotations
+
+from pathlib import Path
+
+from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecMonitor
+
+from asmp_envs.envs.vector import Go1SB3VecEnv
+from asmp_envs.estimation.concurrent import EstimationConfig
+from asmp_envs.estimation.estimator import Estimator
+from asmp_envs.estimation.wrappers import EstimatorVecEnv, make_estimator, split_kwargs
+
+EVAL_SEED_OFFSET = 1_000_000  # evaluation robots never share a seed with training robots
+# One estimator per (env id, kwargs) in this process: the evaluation env made by rl-zoo3 before
+# the training env must score the estimator that training updates, not a copy.
+_SHARED_ESTIMATORS: dict[str, Estimator] = {}
+
+
+def _monitor_path(venv: DummyVecEnv) -> str | None:
+    writer = getattr(venv.envs[0], "results_writer", None)
+    if writer is None:
+        return None
+    return str(Path(writer.file_handler.name).parent / "batched")
+
+
+def batched_env(
+    venv: VecEnv,
+    num_envs: int = 1024,
+    eval_num_envs: int = 16,
+    info_keys: tuple[str, ...] = ("terrain_friction", "terrain_roughness"),
+) -> VecEnv:
+    """Build the batched env for ``venv``'s env id and kwargs (``venv`` is closed)."""
+    if not isinstance(venv, DummyVecEnv):
+        raise TypeError("zoo.hooks.batched_env expects rl-zoo3's DummyVecEnv (--vec-env dummy)")
+    spec = venv.envs[0].unwrapped.spec
+    kwargs = dict(spec.kwargs)
+    kwargs.pop("render_mode", None)
+    est_kwargs, task_kwargs = split_kwargs(kwargs)
+    estimator_path = kwargs.get("estimator_path")
+    monitor = _monitor_path(venv)
+    is_eval = monitor is None
+    seeds = getattr(venv, "_seeds", [None])
+    seed = seeds[0] if seeds and seeds[0] is not None else None
+    if is_eval and seed is not None:
+        seed += EVAL_SEED_OFFSET
+    venv.close()
+    n = eval_num_envs if is_eval else num_envs
+    env: VecEnv = Go1SB3VecEnv(
+        num_envs=n, seed=seed, info_keys=() if is_eval else info_keys, **task_kwargs
+    )
+    if est_kwargs:
+        cfg = EstimationConfig(
+            **{k: tuple(v) if k == "targets" else v for k, v in est_kwargs.items()}
+        )
+        key = f"{spec.id}:{sorted(kwargs.items())}"
+        if key not in _SHARED_ESTIMATORS:
+            _SHARED_ESTIMATORS[key] = make_estimator(cfg, estimator_path, seed=seed or 0)
+        env = EstimatorVecEnv(env, cfg, _SHARED_ESTIMATORS[key])
+    return VecMonitor(env, filename=monitor)

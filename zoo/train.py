@@ -1,0 +1,82 @@
+"""Train an agent: rl-zoo3's ``train`` CLI with this project's defaults.
+
+    python -m zoo.train --algo ppo                          # ASMP-Go1-Active-v0, hyperparams/ppo.yml
+    python -m zoo.train --algo ppo --env ASMP-Go1-Passive-v0 -n 2000000 --seed 1 -tb runs/
+    python -m zoo.train --algo ppo --env ASMP-Go1-Active-v0 -i logs/ppo/ASMP-Go1-Active-v0_1/rl_model_1000000_steps.zip
+    python -m zoo.train --resume logs/ppo/ASMP-Go1-Active-v0_1    # continue from the last checkpoint
+
+Every rl-zoo3 flag works (``-f``, ``-P``, ``--env-kwargs``, ``-params``, ``-optimize``,
+``--storage``...). The run folder is rl-zoo3's: ``logs/<algo>/<env>_<N>/`` with the model,
+``estimator.pt``, ``<env>/vecnormalize.pkl`` and ``<env>/config.yml``.
+"""
+
+from __future__ import annotations
+
+import sys
+from pathlib import Path
+
+import rl_zoo3.train
+
+from asmp_envs.estimation.training import latest_checkpoint
+from zoo.exp_manager import ASMPExperimentManager
+
+DEFAULT_ENV = "ASMP-Go1-Active-v0"
+HYPERPARAMS = Path(__file__).resolve().parent.parent / "hyperparams"
+
+
+def _has(argv: list[str], *flags: str) -> bool:
+    return any(a in flags or any(a.startswith(f + "=") for f in flags) for a in argv)
+
+
+def _value(argv: list[str], *flags: str) -> str | None:
+    for i, a in enumerate(argv):
+        if a in flags and i + 1 < len(argv):
+            return argv[i + 1]
+        for f in flags:
+            if a.startswith(f + "="):
+                return a.split("=", 1)[1]
+    return None
+
+
+def build_argv(argv: list[str]) -> list[str]:
+    """rl-zoo3 arguments with our defaults filled in (explicit flags always win)."""
+    argv = list(argv)
+    if _has(argv, "--resume"):
+        i = argv.index("--resume")
+        run_dir = Path(argv[i + 1])
+        del argv[i : i + 2]
+        ckpt = latest_checkpoint(run_dir)
+        if ckpt is None:
+            raise SystemExit(f"--resume: no rl_model_<N>_steps.zip in {run_dir}")
+        argv += ["-i", str(ckpt)]
+        if not _has(argv, "--env"):
+            argv += ["--env", run_dir.name.rsplit("_", 1)[0]]
+        if not _has(argv, "--algo"):
+            argv += ["--algo", run_dir.parent.name]
+        print(f"Resuming from {ckpt}")
+    algo = _value(argv, "--algo") or "ppo"
+    if not _has(argv, "--algo"):
+        argv += ["--algo", algo]
+    if not _has(argv, "--env"):
+        argv += ["--env", DEFAULT_ENV]
+    if not _has(argv, "--gym-packages"):
+        argv += ["--gym-packages", "asmp_envs"]
+    if not _has(argv, "-conf", "--conf-file"):
+        conf = HYPERPARAMS / f"{algo}.yml"
+        if not conf.is_file():
+            raise SystemExit(f"no hyperparameters for --algo {algo}: {conf} does not exist")
+        argv += ["-conf", str(conf)]
+    if not _has(argv, "-P", "--progress"):
+        argv += ["-P"]
+    return argv
+
+
+def main(argv: list[str] | None = None) -> None:
+    args = build_argv(sys.argv[1:] if argv is None else argv)
+    rl_zoo3.train.ExperimentManager = ASMPExperimentManager  # rl-zoo3's CLI, our manager
+    sys.argv = [sys.argv[0], *args]
+    rl_zoo3.train.train()
+
+
+if __name__ == "__main__":
+    main()
