@@ -97,7 +97,7 @@ def main() -> None:
 
         b = time_steps(step_batched, args.num_envs, args.seconds, rng)
         batched.close()
-        dummy = DummyVecEnv([lambda: gym.make(env_id) for _ in range(args.num_single)])
+        dummy = DummyVecEnv([lambda env_id=env_id: gym.make(env_id) for _ in range(args.num_single)])
         dummy.seed(0)
         dummy.reset()
 
@@ -124,9 +124,7 @@ def main() -> None:
         "feet_only_contacts": feet,
         "cost_of_collision_set": 1 - full / feet,
     }
-    print(
-        f"bare Batch.step, flat: {full:,.0f} physics steps/s with our collision set, {feet:,.0f} feet-only"
-    )
+    print(f"bare Batch.step, flat: {full:,.0f} physics steps/s with our collision set, {feet:,.0f} feet-only")
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=2) + "\n")
     print(f"wrote {args.out}")

@@ -49,13 +49,12 @@ def main() -> None:
     rows = [stance(kp) for kp in (20.0, 35.0, 50.0)]
     for r in rows:
         print(
-            f"Kp {r['kp']:4.0f}: height {r['height_m']:.3f} m (kinematic {r['kinematic_height_m']:.3f}), tilt {r['max_tilt_deg']:.1f} deg"
+            f"Kp {r['kp']:4.0f}: height {r['height_m']:.3f} m "
+            f"(kinematic {r['kinematic_height_m']:.3f}), tilt {r['max_tilt_deg']:.1f} deg"
         )
     out = Path(__file__).parent / "results" / "stance_gains.json"
     out.parent.mkdir(parents=True, exist_ok=True)
-    out.write_text(
-        json.dumps({"command": "python benchmarks/stance_gains.py", "rows": rows}, indent=2) + "\n"
-    )
+    out.write_text(json.dumps({"command": "python benchmarks/stance_gains.py", "rows": rows}, indent=2) + "\n")
 
 
 if __name__ == "__main__":

@@ -73,9 +73,7 @@ def test_batched_env_matches_single_envs():
         assert not vterm.any() and not vtrunc.any()
         np.testing.assert_allclose(vobs, np.array([r[0] for r in results]), rtol=0, atol=1e-12)
         np.testing.assert_allclose(vrew, [r[1] for r in results], rtol=0, atol=1e-12)
-        np.testing.assert_allclose(
-            vinfo["terrain_friction"], [r[4]["terrain_friction"] for r in results]
-        )
+        np.testing.assert_allclose(vinfo["terrain_friction"], [r[4]["terrain_friction"] for r in results])
 
 
 def test_every_reward_term_fires_in_a_random_rollout_and_total_is_the_combination():

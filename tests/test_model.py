@@ -25,9 +25,7 @@ def test_link_lengths_and_hip_offsets(model):
     for leg in go1.LEGS:
         sx = 1 if leg[0] == "F" else -1
         sy = -1 if leg[1] == "R" else 1
-        np.testing.assert_allclose(
-            model.body(f"{leg}_hip").pos, [sx * 0.188, sy * 0.047, 0], atol=1e-3
-        )
+        np.testing.assert_allclose(model.body(f"{leg}_hip").pos, [sx * 0.188, sy * 0.047, 0], atol=1e-3)
         np.testing.assert_allclose(model.body(f"{leg}_calf").pos, [0, 0, -0.213], atol=1e-6)
         foot = model.geom(f"{leg}_foot_geom")
         assert foot.bodyid[0] == model.body(f"{leg}_calf").id

@@ -98,9 +98,7 @@ def test_slope_slip_depends_on_friction():
 
 
 def test_explicit_layout_and_roughness_grid():
-    world = make_tile_world(
-        layout=[["ice", "grass"], ["brick", "gravel"]], roughness=[[0, 0.02], [0.04, 0]]
-    )
+    world = make_tile_world(layout=[["ice", "grass"], ["brick", "gravel"]], roughness=[[0, 0.02], [0.04, 0]])
     assert world.rows == world.cols == 2
     np.testing.assert_allclose(world.type_frictions(), [0.25, 3.0, 2.08, 1.17])
     assert (world.hfield_of_tile >= 0).sum() == 2
@@ -116,18 +114,14 @@ def test_explicit_layout_and_roughness_grid():
     for x in np.linspace(0.1, 1.9, 25):
         for y in np.linspace(-1.9, -0.1, 25):
             geomid = np.array([-1], dtype=np.int32)
-            dist = mujoco.mj_ray(
-                m, d, np.array([x, y, 1.0]), np.array([0, 0, -1.0]), None, 1, -1, geomid
-            )
+            dist = mujoco.mj_ray(m, d, np.array([x, y, 1.0]), np.array([0, 0, -1.0]), None, 1, -1, geomid)
             hs.append(1.0 - dist)
     assert 0.012 < np.ptp(hs) <= 0.02 + 1e-6
     assert abs(np.mean(hs)) < 0.006
 
 
 def test_tile_at_and_reset_options():
-    task = Go1TerrainTask(
-        2, TaskConfig(tile_rows=3, tile_cols=3, spawn_margin=1.0, edge_margin=0.5)
-    )
+    task = Go1TerrainTask(2, TaskConfig(tile_rows=3, tile_cols=3, spawn_margin=1.0, edge_margin=0.5))
     task.seed([0, 1], [np.random.default_rng(0), np.random.default_rng(1)])
     grid = [["ice", "grass", "ice"], ["brick", "dirt", "ice"], ["ice", "ice", "pavement"]]
     task.reset(options={"tile_types": grid, "spawn_xy": [0.0, 0.0]})

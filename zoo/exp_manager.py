@@ -62,9 +62,7 @@ class ASMPExperimentManager(ExperimentManager):
     def _maybe_normalize(self, env: VecEnv, eval_env: bool) -> VecEnv:
         m = re.match(r"rl_model_(\d+)_steps\.zip$", os.path.basename(self.trained_agent or ""))
         if m:
-            path = os.path.join(
-                os.path.dirname(self.trained_agent), f"rl_model_vecnormalize_{m.group(1)}_steps.pkl"
-            )
+            path = os.path.join(os.path.dirname(self.trained_agent), f"rl_model_vecnormalize_{m.group(1)}_steps.pkl")
             if os.path.exists(path):
                 print(f"Loading VecNormalize stats of the checkpoint {path}")
                 env = VecNormalize.load(path, env)

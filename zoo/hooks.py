@@ -53,13 +53,9 @@ def batched_env(
         seed += EVAL_SEED_OFFSET
     venv.close()
     n = eval_num_envs if is_eval else num_envs
-    env: VecEnv = Go1SB3VecEnv(
-        num_envs=n, seed=seed, info_keys=() if is_eval else info_keys, **task_kwargs
-    )
+    env: VecEnv = Go1SB3VecEnv(num_envs=n, seed=seed, info_keys=() if is_eval else info_keys, **task_kwargs)
     if est_kwargs:
-        cfg = EstimationConfig(
-            **{k: tuple(v) if k == "targets" else v for k, v in est_kwargs.items()}
-        )
+        cfg = EstimationConfig(**{k: tuple(v) if k == "targets" else v for k, v in est_kwargs.items()})
         key = f"{spec.id}:{sorted(kwargs.items())}"
         if key not in _SHARED_ESTIMATORS:
             _SHARED_ESTIMATORS[key] = make_estimator(cfg, estimator_path, seed=seed or 0)

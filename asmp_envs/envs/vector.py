@@ -62,9 +62,7 @@ class Go1VectorEnv(VectorEnv):
         **kwargs: Any,
     ) -> None:
         if max_episode_steps is not None:  # gym.make_vec passes the registered time limit
-            kwargs.setdefault(
-                "episode_length_s", max_episode_steps * PHYSICS_DT * kwargs.get("substeps", 4)
-            )
+            kwargs.setdefault("episode_length_s", max_episode_steps * PHYSICS_DT * kwargs.get("substeps", 4))
         self.config = TaskConfig.from_kwargs(**kwargs)
         self.task = Go1TerrainTask(num_envs, self.config)
         self.num_envs = num_envs
@@ -81,24 +79,18 @@ class Go1VectorEnv(VectorEnv):
         mask = options.pop("reset_mask", None)
         ids = np.arange(self.num_envs) if mask is None else np.flatnonzero(mask)
         if seed is not None or self._np_random is None:
-            seed_task(
-                self.task, ids, _seeds(seed, len(ids)) if seed is not None else [None] * len(ids)
-            )
+            seed_task(self.task, ids, _seeds(seed, len(ids)) if seed is not None else [None] * len(ids))
             self._np_random, _ = seeding.np_random(seed if isinstance(seed, int) else None)
         self.task.reset(ids, options)
         return self.task.obs.copy(), self.task.reset_info()
 
     def step(self, actions):
-        obs, reward, terminated, truncated, info = self.task.step(
-            np.asarray(actions), autoreset=True
-        )
+        obs, reward, terminated, truncated, info = self.task.step(np.asarray(actions), autoreset=True)
         done = terminated | truncated
         if done.any():
             info["_final_obs"] = done
             info["_final_info"] = done
-            info["final_info"] = {
-                k: v for k, v in info.items() if not k.startswith(("final", "_final"))
-            }
+            info["final_info"] = {k: v for k, v in info.items() if not k.startswith(("final", "_final"))}
         return obs, reward, terminated, truncated, info
 
     def set_command(self, ids, command) -> None:

@@ -44,9 +44,7 @@ class EstimationConfig:
         object.__setattr__(self, "targets", tuple(self.targets))
         bad = [t for t in self.targets if t not in TARGETABLE]
         if bad or (self.variant == "active" and not self.targets):
-            raise ValueError(
-                f"targets must be a non-empty subset of {TARGETABLE}, got {self.targets}"
-            )
+            raise ValueError(f"targets must be a non-empty subset of {TARGETABLE}, got {self.targets}")
         if self.history_length < 1:
             raise ValueError(f"history_length must be >= 1, got {self.history_length}")
         if self.reward_form not in REWARD_FORMS:
@@ -76,9 +74,7 @@ def targets_from_info(info: dict[str, np.ndarray]) -> np.ndarray:
     )
 
 
-def estimation_error(
-    estimate: np.ndarray, target: np.ndarray, names: tuple[str, ...]
-) -> np.ndarray:
+def estimation_error(estimate: np.ndarray, target: np.ndarray, names: tuple[str, ...]) -> np.ndarray:
     """Σ over ``names`` of the squared error in normalised units, (N,)."""
     idx = [OUTPUT_NAMES.index(n) for n in names]
     scale = np.array([TARGET_SCALES[n] for n in names])
@@ -97,9 +93,7 @@ class ConcurrentEstimation:
 
     def __init__(self, num_envs: int, cfg: EstimationConfig, estimator: Estimator) -> None:
         if estimator.history_length != cfg.history_length:
-            raise ValueError(
-                f"estimator has history {estimator.history_length}, config needs {cfg.history_length}"
-            )
+            raise ValueError(f"estimator has history {estimator.history_length}, config needs {cfg.history_length}")
         self.cfg = cfg
         self.estimator = estimator
         self.num_envs = num_envs
@@ -109,9 +103,7 @@ class ConcurrentEstimation:
     def reset(self, ids: np.ndarray, obs: np.ndarray) -> None:
         """Fill the history of robots ``ids`` with their first observation and estimate."""
         if self.history is None:
-            self.history = np.zeros(
-                (self.num_envs, self.cfg.history_length, obs.shape[-1]), np.float32
-            )
+            self.history = np.zeros((self.num_envs, self.cfg.history_length, obs.shape[-1]), np.float32)
         self.history[ids] = obs[:, None, :]
         self.estimate[ids] = self.estimator.predict(self.history[ids])
 
@@ -148,7 +140,5 @@ class ConcurrentEstimation:
         scaled = {k[len("reward_") :]: v for k, v in info.items() if k.startswith("reward_")}
         scaled["estimation"] = r_est
         weights = {**task_cfg.reward_scales, "estimation": self.cfg.reward_scale}
-        total = combine_rewards(
-            scaled, weights, task_cfg.reward_combination, task_cfg.negative_reward_sigma
-        )
+        total = combine_rewards(scaled, weights, task_cfg.reward_combination, task_cfg.negative_reward_sigma)
         return target, total, extra

@@ -37,9 +37,7 @@ CHECKPOINT_VERSION = 1
 
 
 def input_scale_vector() -> np.ndarray:
-    return np.concatenate(
-        [np.full(dim, INPUT_SCALES.get(name, 1.0)) for name, dim in OBS_LAYOUT.items()]
-    )
+    return np.concatenate([np.full(dim, INPUT_SCALES.get(name, 1.0)) for name, dim in OBS_LAYOUT.items()])
 
 
 class Estimator(nn.Module):
@@ -57,9 +55,7 @@ class Estimator(nn.Module):
         self.trunk = nn.Sequential(*layers)
         self.estimate_head = nn.Linear(width, len(ESTIMATE_NAMES))
         self.displacement_head = nn.Linear(width, len(DISPLACEMENT_NAMES))
-        self.register_buffer(
-            "input_scale", torch.as_tensor(input_scale_vector(), dtype=torch.float32)
-        )
+        self.register_buffer("input_scale", torch.as_tensor(input_scale_vector(), dtype=torch.float32))
         self.register_buffer(
             "target_scale",
             torch.tensor([TARGET_SCALES[n] for n in OUTPUT_NAMES], dtype=torch.float32),
@@ -117,9 +113,7 @@ def load_checkpoint(path: str | Path) -> dict[str, Any]:
     return torch.load(path, map_location="cpu", weights_only=False)
 
 
-def check_compatible(
-    metadata: dict[str, Any], expected: dict[str, Any], path: str | Path = ""
-) -> None:
+def check_compatible(metadata: dict[str, Any], expected: dict[str, Any], path: str | Path = "") -> None:
     """Raise ValueError naming every field where a checkpoint differs from the env's estimator."""
     keys = ("variant", "targets", "history_length", "obs_layout", "outputs", "target_scales")
     diffs = [
@@ -128,9 +122,7 @@ def check_compatible(
         if metadata.get(k) != expected[k]
     ]
     if diffs:
-        raise ValueError(
-            f"estimator checkpoint {path} does not match this env:\n  " + "\n  ".join(diffs)
-        )
+        raise ValueError(f"estimator checkpoint {path} does not match this env:\n  " + "\n  ".join(diffs))
 
 
 def estimator_from_checkpoint(
@@ -138,11 +130,7 @@ def estimator_from_checkpoint(
 ) -> tuple[Estimator, dict[str, Any]]:
     ckpt = load_checkpoint(path)
     meta = ckpt["metadata"]
-    est = Estimator(
-        meta.get("history_length", history_length), tuple(meta.get("hidden_sizes", (256, 128)))
-    )
-    check_compatible(
-        meta, Estimator(history_length, est.hidden_sizes).metadata(variant, targets), path
-    )
+    est = Estimator(meta.get("history_length", history_length), tuple(meta.get("hidden_sizes", (256, 128))))
+    check_compatible(meta, Estimator(history_length, est.hidden_sizes).metadata(variant, targets), path)
     est.load_state_dict(ckpt["state_dict"])
     return est, ckpt

@@ -179,9 +179,7 @@ class EstimatorCallback(BaseCallback):
         if self.resume_from:
             path = estimator_checkpoint_for(self.resume_from)
             ckpt = load_checkpoint(path)
-            check_compatible(
-                ckpt["metadata"], env.estimator.metadata(env.cfg.variant, env.cfg.targets), path
-            )
+            check_compatible(ckpt["metadata"], env.estimator.metadata(env.cfg.variant, env.cfg.targets), path)
             self.trainer.load(ckpt)
             if self.verbose:
                 print(f"Loaded estimator from {path} ({self.trainer.num_updates} updates)")

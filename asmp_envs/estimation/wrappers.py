@@ -38,9 +38,7 @@ def policy_observation_space(cfg: EstimationConfig) -> spaces.Box:
 def make_estimator(cfg: EstimationConfig, estimator_path: str | None, seed: int = 0) -> Estimator:
     """A fresh estimator (seeded) or one loaded from a checkpoint that must match ``cfg``."""
     if estimator_path:
-        est, _ = estimator_from_checkpoint(
-            estimator_path, cfg.variant, cfg.targets, cfg.history_length
-        )
+        est, _ = estimator_from_checkpoint(estimator_path, cfg.variant, cfg.targets, cfg.history_length)
         return est
     import torch
 
@@ -136,12 +134,8 @@ class EstimatorWrapper(gym.Wrapper, gym.utils.RecordConstructorArgs):
             reward_sigma=reward_sigma,
         )  # fmt: skip
         gym.Wrapper.__init__(self, env)
-        self.cfg = EstimationConfig(
-            variant, tuple(targets), history_length, reward_scale, reward_form, reward_sigma
-        )
-        self.estimation = ConcurrentEstimation(
-            1, self.cfg, make_estimator(self.cfg, estimator_path)
-        )
+        self.cfg = EstimationConfig(variant, tuple(targets), history_length, reward_scale, reward_form, reward_sigma)
+        self.estimation = ConcurrentEstimation(1, self.cfg, make_estimator(self.cfg, estimator_path))
         self.observation_space = policy_observation_space(self.cfg)
 
     @property

@@ -115,14 +115,10 @@ def add_go1(spec: mujoco.MjSpec, height: float = NOMINAL_HEIGHT + 0.02) -> mujoc
     trunk.ipos = [0.0223, 0.002, -0.0005]
     trunk.inertia = _TRUNK_INERTIA
     trunk.explicitinertial = True
-    g = trunk.add_geom(
-        name=TRUNK_GEOM, type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.1881, 0.04675, 0.057]
-    )
+    g = trunk.add_geom(name=TRUNK_GEOM, type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.1881, 0.04675, 0.057])
     _collision(g)
     g.rgba = _GREY
-    g = trunk.add_geom(
-        type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.03, 0.04, 0.01], pos=[0.19, 0, 0.02], rgba=_ACCENT
-    )
+    g = trunk.add_geom(type=mujoco.mjtGeom.mjGEOM_BOX, size=[0.03, 0.04, 0.01], pos=[0.19, 0, 0.02], rgba=_ACCENT)
     _visual(g)
     trunk.add_site(name=IMU_SITE, pos=[0, 0, 0], size=[0.01, 0.01, 0.01])
     # Robot-mounted camera: front of the trunk, pitched down 20 degrees, looking forward (+x).

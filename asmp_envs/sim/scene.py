@@ -76,9 +76,7 @@ def build_scene(
     tile_names = add_terrain(spec, world)
     trunk = go1.add_go1(spec)
     # Overhead camera looking straight down (-z), image up = +y; move it with set_camera_pose.
-    spec.worldbody.add_camera(
-        name=OVERHEAD_CAMERA, pos=list(overhead_camera_pos), xyaxes=[1, 0, 0, 0, 1, 0], fovy=60.0
-    )
+    spec.worldbody.add_camera(name=OVERHEAD_CAMERA, pos=list(overhead_camera_pos), xyaxes=[1, 0, 0, 0, 1, 0], fovy=60.0)
     spec.worldbody.add_camera(
         name=TRACKING_CAMERA,
         pos=[-1.6, -1.6, 1.2],
@@ -123,9 +121,7 @@ def add_towed_box(
         x = -0.2 - rope_length + 0.05 - size[0]
         box = spec.worldbody.add_body(name="payload", pos=[x, 0, size[2] + 0.01])
         box.add_freejoint(name="payload_root")
-        g = box.add_geom(
-            name="payload_geom", type=mujoco.mjtGeom.mjGEOM_BOX, size=list(size), mass=mass
-        )
+        g = box.add_geom(name="payload_geom", type=mujoco.mjtGeom.mjGEOM_BOX, size=list(size), mass=mass)
         g.contype, g.conaffinity, g.condim = go1.ROBOT_CONTYPE, go1.ROBOT_CONAFFINITY, 3
         g.friction = [friction, 0.005, 0.0001]
         g.rgba = [0.6, 0.45, 0.25, 1]

@@ -96,9 +96,7 @@ class TileWorld:
                 r = self.roughness[i, j]
                 if r > 0:
                     level = self.hfield_levels.index(float(r))
-                    self.hfield_of_tile[i, j] = level * self.hfield_variants + int(
-                        rng.integers(self.hfield_variants)
-                    )
+                    self.hfield_of_tile[i, j] = level * self.hfield_variants + int(rng.integers(self.hfield_variants))
 
     @property
     def num_tiles(self) -> int:
@@ -291,9 +289,7 @@ def terrain_texture(t: TerrainType, seed: int, size: int = 128) -> np.ndarray:
         col = (xx + (row % 2) * (bw // 2)) // bw
         jitter = rng.uniform(-0.15, 0.15, size=(9, 6))[row % 9, col % 6]
         mortar = ((yy % bh) < 2) | (((xx + (row % 2) * (bw // 2)) % bw) < 2)
-        img = np.clip(
-            base[None, None] * (1 + jitter[..., None] + 0.1 * (low[..., None] - 0.5)), 0, 1
-        )
+        img = np.clip(base[None, None] * (1 + jitter[..., None] + 0.1 * (low[..., None] - 0.5)), 0, 1)
         img[mortar] = detail
         return (255 * img).astype(np.uint8)
     elif t.pattern == "blades":

@@ -94,23 +94,17 @@ class TaskConfig:
         if self.friction_range[0] <= 0:
             raise ValueError(f"friction_range must be > 0, got {self.friction_range}")
         if self.friction_source not in ("uniform", "type"):
-            raise ValueError(
-                f"friction_source must be 'uniform' or 'type', got {self.friction_source!r}"
-            )
+            raise ValueError(f"friction_source must be 'uniform' or 'type', got {self.friction_source!r}")
         if self.roughness_levels is not None:
             self.roughness_levels = tuple(float(x) for x in self.roughness_levels)
             if any(not (0 <= x <= 0.2) for x in self.roughness_levels):
-                raise ValueError(
-                    f"roughness_levels must lie in [0, 0.2] m, got {self.roughness_levels}"
-                )
+                raise ValueError(f"roughness_levels must lie in [0, 0.2] m, got {self.roughness_levels}")
         if self.tile_layout is not None:
             for name in (n for row in self.tile_layout for n in row):
                 if name not in TERRAIN_TYPES:
                     close = difflib.get_close_matches(str(name), TERRAIN_TYPES, n=1)
                     hint = f" (did you mean {close[0]!r}?)" if close else ""
-                    raise ValueError(
-                        f"unknown terrain type {name!r}{hint}; known: {', '.join(TERRAIN_TYPES)}"
-                    )
+                    raise ValueError(f"unknown terrain type {name!r}{hint}; known: {', '.join(TERRAIN_TYPES)}")
         for name in ("tile_rows", "tile_cols", "substeps"):
             if int(getattr(self, name)) < 1:
                 raise ValueError(f"{name} must be >= 1, got {getattr(self, name)}")
@@ -122,18 +116,14 @@ class TaskConfig:
             if not float(getattr(self, name)) > 0:
                 raise ValueError(f"{name} must be > 0, got {getattr(self, name)}")
         if not 0 < self.gait_stance_fraction < 1:
-            raise ValueError(
-                f"gait_stance_fraction must be in (0, 1), got {self.gait_stance_fraction}"
-            )
+            raise ValueError(f"gait_stance_fraction must be in (0, 1), got {self.gait_stance_fraction}")
         if not 0 < self.soft_joint_limit <= 1:
             raise ValueError(f"soft_joint_limit must be in (0, 1], got {self.soft_joint_limit}")
         if len(self.gait_phase_offsets) != 4:
             raise ValueError("gait_phase_offsets needs one offset per foot (FR, FL, RR, RL)")
         unknown = set(self.reward_scales) - set(DEFAULT_REWARD_SCALES)
         if unknown:
-            raise ValueError(
-                f"unknown reward terms {sorted(unknown)}; known: {', '.join(DEFAULT_REWARD_SCALES)}"
-            )
+            raise ValueError(f"unknown reward terms {sorted(unknown)}; known: {', '.join(DEFAULT_REWARD_SCALES)}")
         self.reward_scales = {**DEFAULT_REWARD_SCALES, **self.reward_scales}
         if self.reward_combination not in REWARD_COMBINATIONS:
             raise ValueError(
@@ -145,13 +135,9 @@ class TaskConfig:
         if self.command is not None:
             self.command = tuple(float(c) for c in self.command)
             if len(self.command) != 3 or not all(math.isfinite(c) for c in self.command):
-                raise ValueError(
-                    f"command must be 3 finite numbers (vx, vy, yaw rate), got {self.command}"
-                )
+                raise ValueError(f"command must be 3 finite numbers (vx, vy, yaw rate), got {self.command}")
         self.added_mass_range = _pair("added_mass_range", self.added_mass_range, -3.0, 20.0)
-        self.motor_strength_range = _pair(
-            "motor_strength_range", self.motor_strength_range, 0.1, 3.0
-        )
+        self.motor_strength_range = _pair("motor_strength_range", self.motor_strength_range, 0.1, 3.0)
         if self.joint_noise < 0:
             raise ValueError(f"joint_noise must be >= 0, got {self.joint_noise}")
         if self.spawn_margin < self.edge_margin:

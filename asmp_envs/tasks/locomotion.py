@@ -130,21 +130,12 @@ class Go1TerrainTask:
         s = self.scene
         self._jq, self._jv = s.joint_qpos_adr, s.joint_dof_adr
         self._touch = np.concatenate(
-            [
-                np.arange(
-                    s.sensor_slices[f"{leg}_touch"].start, s.sensor_slices[f"{leg}_touch"].stop
-                )
-                for leg in go1.LEGS
-            ]
+            [np.arange(s.sensor_slices[f"{leg}_touch"].start, s.sensor_slices[f"{leg}_touch"].stop) for leg in go1.LEGS]
         )
         self._foot_vel = [s.sensor_slices[f"{leg}_foot_vel"] for leg in go1.LEGS]
         self._foot_pos = [s.sensor_slices[f"{leg}_foot_pos"] for leg in go1.LEGS]
         self._collision_sensors = np.array(
-            [
-                s.sensor_slices[f"{b_}_contact"].start
-                for b_ in go1.CONTACT_BODIES
-                if "trunk" not in b_
-            ]
+            [s.sensor_slices[f"{b_}_contact"].start for b_ in go1.CONTACT_BODIES if "trunk" not in b_]
         )
         self._trunk_contact = s.sensor_slices[f"{go1.TRUNK_BODY}_contact"].start
         jr = np.stack([go1.JOINT_LOWER, go1.JOINT_UPPER], axis=1)
@@ -192,9 +183,7 @@ class Go1TerrainTask:
         options = dict(options or {})
         known = {"tile_friction", "tile_types", "spawn_xy", "spawn_yaw", "command"}
         if set(options) - known:
-            raise ValueError(
-                f"unknown reset options {sorted(set(options) - known)}; known: {sorted(known)}"
-            )
+            raise ValueError(f"unknown reset options {sorted(set(options) - known)}; known: {sorted(known)}")
         friction_override = self._friction_option(options)
         cfg, w = self.cfg, self.world
         ex, ey = w.extent
@@ -230,9 +219,7 @@ class Go1TerrainTask:
             if "command" in options:
                 self.fixed_command[i] = options["command"]
             self._resample_command(i)
-        self.geom_friction[ids[:, None], self.scene.tile_geom_ids[None, :], 0] = self.tile_friction[
-            ids
-        ]
+        self.geom_friction[ids[:, None], self.scene.tile_geom_ids[None, :], 0] = self.tile_friction[ids]
         self.body_mass[ids, self.scene.trunk_body_id] = self._nominal_mass + self.added_mass[ids]
         ms = self.motor_strength[ids][:, None]
         self.gainprm[ids, :, 0] = self._nominal_gain * ms
@@ -257,18 +244,14 @@ class Go1TerrainTask:
                 raise ValueError(f"tile_types must be a {w.rows}x{w.cols} grid, got {names.shape}")
             for name in names.ravel():
                 if name not in TERRAIN_TYPES:
-                    raise ValueError(
-                        f"unknown terrain type {name!r}; known: {', '.join(TYPE_NAMES)}"
-                    )
+                    raise ValueError(f"unknown terrain type {name!r}; known: {', '.join(TYPE_NAMES)}")
             return np.array([TERRAIN_TYPES[nm].friction for nm in names.ravel()])
         if "tile_friction" in options:
             mu = np.asarray(options["tile_friction"], dtype=float)
             if mu.size == 1:
                 mu = np.full(w.num_tiles, float(mu))
             if mu.shape not in ((w.rows, w.cols), (w.num_tiles,)):
-                raise ValueError(
-                    f"tile_friction must be a scalar or a {w.rows}x{w.cols} grid, got {mu.shape}"
-                )
+                raise ValueError(f"tile_friction must be a scalar or a {w.rows}x{w.cols} grid, got {mu.shape}")
             if not (np.isfinite(mu).all() and (mu > 0).all()):
                 raise ValueError("tile_friction values must be finite and > 0")
             return mu.ravel()
@@ -331,9 +314,7 @@ class Go1TerrainTask:
         scaled = {name: cfg.reward_scales[name] * value * self.dt for name, value in terms.items()}
         reward = self.combine_rewards(scaled)
 
-        fell = (k["gravity"][:, 2] > -math.cos(cfg.fall_tilt)) | (
-            self.sensordata[:, self._trunk_contact] > 0
-        )
+        fell = (k["gravity"][:, 2] > -math.cos(cfg.fall_tilt)) | (self.sensordata[:, self._trunk_contact] > 0)
         ex, ey = self.world.extent
         xy = self.qpos[:, 0:2]
         out = (np.abs(xy[:, 0]) > ex - cfg.edge_margin) | (np.abs(xy[:, 1]) > ey - cfg.edge_margin)
@@ -368,9 +349,7 @@ class Go1TerrainTask:
 
     def combine_rewards(self, scaled: dict[str, np.ndarray]) -> np.ndarray:
         cfg = self.cfg
-        return combine_rewards(
-            scaled, cfg.reward_scales, cfg.reward_combination, cfg.negative_reward_sigma
-        )
+        return combine_rewards(scaled, cfg.reward_scales, cfg.reward_combination, cfg.negative_reward_sigma)
 
     # ------------------------------------------------------------- quantities
     def _kinematics(self, ids: np.ndarray | None = None) -> dict[str, np.ndarray]:
@@ -404,9 +383,7 @@ class Go1TerrainTask:
         foot_phase = (phase[:, None] + np.asarray(cfg.gait_phase_offsets)[None]) % 1.0
         d = cfg.gait_stance_fraction
         # Remap so that stance fills [0, 0.5) and swing [0.5, 1) whatever the stance fraction.
-        idx = np.where(
-            foot_phase < d, foot_phase * (0.5 / d), 0.5 + (foot_phase - d) * (0.5 / (1 - d))
-        )
+        idx = np.where(foot_phase < d, foot_phase * (0.5 / d), 0.5 + (foot_phase - d) * (0.5 / (1 - d)))
         cdf = _normal_cdf
         k = cfg.gait_kappa
         kappa = cdf(idx, k) * (1 - cdf(idx - 0.5, k)) + cdf(idx - 1, k) * (1 - cdf(idx - 1.5, k))
@@ -425,23 +402,17 @@ class Go1TerrainTask:
             "tracking_lin_vel": np.exp(
                 -np.sum((k["lin_vel"][:, :2] - cmd[:, :2]) ** 2, axis=1) / cfg.tracking_sigma_lin
             ),
-            "tracking_ang_vel": np.exp(
-                -((k["ang_vel"][:, 2] - cmd[:, 2]) ** 2) / cfg.tracking_sigma_ang
-            ),
+            "tracking_ang_vel": np.exp(-((k["ang_vel"][:, 2] - cmd[:, 2]) ** 2) / cfg.tracking_sigma_ang),
             "feet_swing": np.mean((1 - kappa) * np.exp(-(force**2) / cfg.foot_force_sigma), axis=1),
             "feet_stance": np.mean(kappa * np.exp(-foot_v2 / cfg.foot_vel_sigma), axis=1),
-            "dof_pos_limits": np.sum(
-                np.maximum(self.soft_lower - q, 0) + np.maximum(q - self.soft_upper, 0), axis=1
-            ),
+            "dof_pos_limits": np.sum(np.maximum(self.soft_lower - q, 0) + np.maximum(q - self.soft_upper, 0), axis=1),
             "torques": np.sum(self.actuator_force**2, axis=1),
             "dof_vel": np.sum(qd**2, axis=1),
             "dof_acc": np.sum(((qd - self.last_joint_vel) / self.dt) ** 2, axis=1),
             "collision": collisions.astype(float),
             "orientation": np.sum(k["gravity"][:, :2] ** 2, axis=1),
             "action_rate": np.sum((self.action - self.last_action) ** 2, axis=1),
-            "action_smoothness": np.sum(
-                (self.action - 2 * self.last_action + self.last_last_action) ** 2, axis=1
-            ),
+            "action_smoothness": np.sum((self.action - 2 * self.last_action + self.last_last_action) ** 2, axis=1),
         }
 
     def _observe(self, ids: np.ndarray | None, k: dict | None = None) -> np.ndarray:
@@ -478,14 +449,10 @@ class Go1TerrainTask:
             (foot_mu * contact).sum(axis=1) / safe,
             self.tile_friction[np.arange(n), trunk_tile],
         )
-        rough = np.where(
-            any_contact, (foot_rough * contact).sum(axis=1) / safe, self.tile_roughness[trunk_tile]
-        )
+        rough = np.where(any_contact, (foot_rough * contact).sum(axis=1) / safe, self.tile_roughness[trunk_tile])
         dxy = self.qpos[:, 0:2] - self.prev_xy
         c, s = np.cos(self.prev_yaw), np.sin(self.prev_yaw)
-        displacement = np.stack(
-            [c * dxy[:, 0] + s * dxy[:, 1], -s * dxy[:, 0] + c * dxy[:, 1]], axis=1
-        )
+        displacement = np.stack([c * dxy[:, 0] + s * dxy[:, 1], -s * dxy[:, 0] + c * dxy[:, 1]], axis=1)
         info = {f"reward_{name}": v for name, v in scaled.items()}
         info.update(
             terrain_friction=mu,
