@@ -37,6 +37,7 @@ class ASMPExperimentManager(ExperimentManager):
     """
 
     batched_num_envs: int | None = None
+    extra_callbacks: list = []  # appended to every run's callbacks (the benchmarks use it)
 
     def _preprocess_hyperparams(self, hyperparams: dict[str, Any]):
         self.batched_num_envs = hook_num_envs(hyperparams.get("vec_env_wrapper"))
@@ -50,6 +51,7 @@ class ASMPExperimentManager(ExperimentManager):
             super().create_callbacks()
         finally:
             self.n_envs = n_envs
+        self.callbacks.extend(self.extra_callbacks)
         for cb in self.callbacks:
             if isinstance(cb, CheckpointCallback):
                 cb.save_vecnormalize = True

@@ -1,0 +1,98 @@
+"""Load a trained agent from an rl-zoo3 run folder and build the envs it runs in.
+
+A run folder holds ``<env>.zip`` (or ``best_model.zip`` / ``rl_model_<N>_steps.zip``),
+``<env>/vecnormalize.pkl``, ``<env>/args.yml`` (with the env kwargs) and ``estimator.pt``.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
+import numpy as np
+import yaml
+from rl_zoo3.utils import ALGOS
+from stable_baselines3.common.base_class import BaseAlgorithm
+from stable_baselines3.common.vec_env import VecEnv, VecNormalize
+
+import asmp_envs  # noqa: F401  (registers the ids)
+from asmp_envs.envs.vector import Go1SB3VecEnv
+from asmp_envs.estimation.concurrent import EstimationConfig
+from asmp_envs.estimation.estimator import Estimator, estimator_from_checkpoint
+from asmp_envs.estimation.training import estimator_checkpoint_for
+from asmp_envs.estimation.wrappers import EstimatorVecEnv, split_kwargs
+
+
+@dataclass
+class Agent:
+    env_id: str
+    algo: str
+    model: BaseAlgorithm
+    model_path: Path
+    obs_rms: Any | None  # VecNormalize's running statistics, or None
+    clip_obs: float
+    estimation: EstimationConfig | None
+    estimator: Estimator | None
+    task_kwargs: dict[str, Any] = field(default_factory=dict)
+
+    def make_env(self, num_envs: int, seed: int, **overrides: Any) -> VecEnv:
+        """A batched env like the training one (frozen normalisation), with task overrides."""
+        kwargs = {**self.task_kwargs, **overrides}
+        env: VecEnv = Go1SB3VecEnv(num_envs=num_envs, seed=seed, info_keys=(), **kwargs)
+        if self.estimation is not None:
+            env = EstimatorVecEnv(env, self.estimation, self.estimator)
+        if self.obs_rms is not None:
+            env = VecNormalize(env, training=False, norm_obs=True, norm_reward=False, clip_obs=self.clip_obs)
+            env.obs_rms = self.obs_rms
+        return env
+
+
+def find_model(run_dir: Path, env_id: str, which: str = "final") -> Path:
+    candidates = {"final": run_dir / f"{env_id}.zip", "best": run_dir / "best_model.zip"}
+    path = candidates.get(which, run_dir / which)
+    if not path.is_file():
+        raise FileNotFoundError(f"no model {path.name} in {run_dir}")
+    return path
+
+
+def load_agent(run_dir: str | Path, which: str = "final", device: str = "cpu") -> Agent:
+    """Load model, normalisation, estimator and env kwargs of a run folder."""
+    run_dir = Path(run_dir)
+    if not run_dir.is_dir():
+        raise FileNotFoundError(f"run folder {run_dir} does not exist")
+    env_id = run_dir.name.rsplit("_", 1)[0]
+    algo = run_dir.parent.name
+    if env_id not in gym.registry:
+        raise ValueError(f"{run_dir} is not a run of a registered env (got {env_id!r})")
+    params = run_dir / env_id
+    args = yaml.safe_load((params / "args.yml").read_text()) if (params / "args.yml").exists() else {}
+    env_kwargs = dict(gym.spec(env_id).kwargs)
+    env_kwargs.update((args or {}).get("env_kwargs") or {})
+    est_kwargs, task_kwargs = split_kwargs(env_kwargs)
+    model_path = find_model(run_dir, env_id, which)
+    model = ALGOS[algo].load(model_path, device=device)
+    obs_rms, clip_obs = None, 10.0
+    vn = params / "vecnormalize.pkl"
+    if vn.is_file():
+        import pickle
+
+        with open(vn, "rb") as f:
+            saved = pickle.load(f)
+        obs_rms, clip_obs = saved.obs_rms, saved.clip_obs
+    estimation = estimator = None
+    if est_kwargs:
+        estimation = EstimationConfig(**{k: tuple(v) if k == "targets" else v for k, v in est_kwargs.items()})
+        est_path = estimator_checkpoint_for(model_path)
+        if not est_path.is_file():
+            est_path = run_dir / "estimator.pt"
+        estimator, _ = estimator_from_checkpoint(
+            est_path, estimation.variant, estimation.targets, estimation.history_length
+        )
+    return Agent(env_id, algo, model, model_path, obs_rms, clip_obs, estimation, estimator, task_kwargs)
+
+
+def predict(agent: Agent, obs: np.ndarray) -> np.ndarray:
+    actions, _ = agent.model.predict(obs, deterministic=True)
+    return actions
