@@ -35,7 +35,7 @@ asmp: &asmp
   <<: *go1
   callback:
     - asmp_envs.estimation.training.EstimatorCallback:
-        epochs: 2
+        epochs: 1
         batch_size: 4096
         heldout_every: 8
 

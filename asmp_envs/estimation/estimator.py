@@ -43,7 +43,7 @@ def input_scale_vector() -> np.ndarray:
 class Estimator(nn.Module):
     """MLP: (N, H, 47) observation history -> (N, 7) normalised [ê (5), displacement (2)]."""
 
-    def __init__(self, history_length: int = 30, hidden_sizes: tuple[int, ...] = (256, 128)):
+    def __init__(self, history_length: int = 30, hidden_sizes: tuple[int, ...] = (128, 64)):
         super().__init__()
         self.history_length = int(history_length)
         self.hidden_sizes = tuple(int(h) for h in hidden_sizes)
@@ -66,7 +66,7 @@ class Estimator(nn.Module):
         z = self.trunk(x)
         return torch.cat([self.estimate_head(z), self.displacement_head(z)], dim=1)
 
-    @torch.no_grad()
+    @torch.inference_mode()
     def predict(self, history: np.ndarray) -> np.ndarray:
         """Physical-unit outputs (N, 7) for a numpy history; never builds a graph."""
         x = torch.as_tensor(history, dtype=torch.float32)
@@ -130,7 +130,7 @@ def estimator_from_checkpoint(
 ) -> tuple[Estimator, dict[str, Any]]:
     ckpt = load_checkpoint(path)
     meta = ckpt["metadata"]
-    est = Estimator(meta.get("history_length", history_length), tuple(meta.get("hidden_sizes", (256, 128))))
+    est = Estimator(meta.get("history_length", history_length), tuple(meta.get("hidden_sizes", (128, 64))))
     check_compatible(meta, Estimator(history_length, est.hidden_sizes).metadata(variant, targets), path)
     est.load_state_dict(ckpt["state_dict"])
     return est, ckpt

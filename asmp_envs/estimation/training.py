@@ -35,14 +35,19 @@ ESTIMATOR_FILE = "estimator.pt"
 
 
 class EstimatorTrainer:
-    """Collects (history, target) pairs and fits the estimator by regression (MSE, normalised)."""
+    """Collects (history, target) pairs and fits the estimator by regression (MSE, normalised).
+
+    The pairs of one rollout go into preallocated tensors (one copy per step, none at fit time);
+    ``fit`` trains ``epochs`` passes over the training robots' pairs, scores the held-out ones
+    and empties the buffer.
+    """
 
     def __init__(
         self,
         estimator: Estimator,
         num_envs: int,
         learning_rate: float = 1e-3,
-        epochs: int = 2,
+        epochs: int = 1,
         batch_size: int = 4096,
         heldout_every: int = 8,
         max_grad_norm: float = 1.0,
@@ -51,20 +56,46 @@ class EstimatorTrainer:
         self.optimizer = torch.optim.Adam(estimator.parameters(), lr=learning_rate)
         self.epochs, self.batch_size = int(epochs), int(batch_size)
         self.max_grad_norm = max_grad_norm
+        self.num_envs = num_envs
         self.heldout = np.zeros(num_envs, dtype=bool)
         if heldout_every > 0:
             self.heldout[::heldout_every] = True
         self.num_updates = 0
         self.num_samples = 0
-        self._hist: list[np.ndarray] = []
-        self._target: list[np.ndarray] = []
-        self._held: list[np.ndarray] = []
+        self._hist: torch.Tensor | None = None  # (capacity, H, D)
+        self._target: torch.Tensor | None = None  # (capacity, 7)
+        self._held = torch.zeros(0, dtype=torch.bool)
+        self._valid = torch.zeros(0, dtype=torch.bool)
+        self._size = 0
 
     def record(self, history: np.ndarray, target: np.ndarray, invalid: np.ndarray) -> None:
-        keep = ~invalid
-        self._hist.append(history[keep].copy())
-        self._target.append(target[keep].astype(np.float32))
-        self._held.append(self.heldout[keep])
+        n = len(history)
+        if self._hist is None or self._size + n > len(self._hist):
+            self._grow(self._size + n, history.shape[1:])
+        sl = slice(self._size, self._size + n)
+        self._hist[sl] = torch.from_numpy(history)
+        self._target[sl] = torch.from_numpy(target.astype(np.float32))
+        self._held[sl] = torch.from_numpy(self.heldout[:n])
+        self._valid[sl] = torch.from_numpy(~invalid)
+        self._size += n
+
+    def _grow(self, needed: int, shape: tuple[int, ...]) -> None:
+        capacity = max(needed, 2 * (len(self._hist) if self._hist is not None else 0))
+        hist = torch.zeros((capacity, *shape), dtype=torch.float32)
+        target = torch.zeros((capacity, len(OUTPUT_NAMES)), dtype=torch.float32)
+        held = torch.zeros(capacity, dtype=torch.bool)
+        valid = torch.zeros(capacity, dtype=torch.bool)
+        if self._hist is not None and self._size:
+            hist[: self._size] = self._hist[: self._size]
+            target[: self._size] = self._target[: self._size]
+            held[: self._size] = self._held[: self._size]
+            valid[: self._size] = self._valid[: self._size]
+        self._hist, self._target, self._held, self._valid = hist, target, held, valid
+
+    def data(self) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """(history, target, held-out mask) of the valid pairs recorded since the last fit."""
+        keep = self._valid[: self._size]
+        return self._hist[: self._size][keep], self._target[: self._size][keep], self._held[: self._size][keep]
 
     def _normalised_loss(self, hist: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
         pred = self.estimator(hist)
@@ -72,40 +103,40 @@ class EstimatorTrainer:
 
     def fit(self) -> dict[str, float]:
         """Train on everything recorded since the last call; return losses; clear the buffer."""
-        if not self._hist:
+        if self._size == 0:
             return {}
-        hist = torch.as_tensor(np.concatenate(self._hist))
-        target = torch.as_tensor(np.concatenate(self._target))
-        held = torch.as_tensor(np.concatenate(self._held))
-        self._hist, self._target, self._held = [], [], []
-        train_h, train_t = hist[~held], target[~held]
+        valid = self._valid[: self._size]
+        train_idx = torch.nonzero(valid & ~self._held[: self._size]).squeeze(1)
+        held_idx = torch.nonzero(valid & self._held[: self._size]).squeeze(1)
         stats: dict[str, float] = {}
         self.estimator.train()
         losses = []
         for _ in range(self.epochs):
-            order = torch.randperm(len(train_h))
+            order = train_idx[torch.randperm(len(train_idx))]
             for start in range(0, len(order), self.batch_size):
                 idx = order[start : start + self.batch_size]
-                loss = self._normalised_loss(train_h[idx], train_t[idx]).sum()
+                loss = self._normalised_loss(self._hist[idx], self._target[idx]).sum()
                 self.optimizer.zero_grad(set_to_none=True)
                 loss.backward()
                 torch.nn.utils.clip_grad_norm_(self.estimator.parameters(), self.max_grad_norm)
                 self.optimizer.step()
                 losses.append(loss.item())
                 self.num_updates += 1
-        self.num_samples += len(train_h)
+        self.num_samples += len(train_idx)
         self.estimator.eval()
         if losses:
             stats["train_loss"] = float(np.mean(losses))
-        if held.any():
+        if len(held_idx):
             with torch.no_grad():
-                per_output = self._normalised_loss(hist[held], target[held])
-                pred = self.estimator(hist[held]) * self.estimator.target_scale
+                hist, target = self._hist[held_idx], self._target[held_idx]
+                per_output = self._normalised_loss(hist, target)
+                pred = self.estimator(hist) * self.estimator.target_scale
             stats["heldout_loss"] = float(per_output.sum())
             for i, name in enumerate(OUTPUT_NAMES):
                 stats[f"heldout_mse_{name}"] = float(per_output[i])
             for i, name in enumerate(ESTIMATE_NAMES[:2]):
-                stats[f"heldout_mae_{name}"] = float((pred[:, i] - target[held][:, i]).abs().mean())
+                stats[f"heldout_mae_{name}"] = float((pred[:, i] - target[:, i]).abs().mean())
+        self._size = 0
         return stats
 
     def state(self) -> dict[str, Any]:
@@ -147,7 +178,7 @@ class EstimatorCallback(BaseCallback):
     def __init__(
         self,
         learning_rate: float = 1e-3,
-        epochs: int = 2,
+        epochs: int = 1,
         batch_size: int = 4096,
         heldout_every: int = 8,
         save_freq: int = 0,

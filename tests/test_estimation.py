@@ -1,0 +1,125 @@
+"""The estimator, the variants and the estimation reward."""
+
+import gymnasium as gym
+import numpy as np
+import pytest
+import torch
+
+from asmp_envs.envs.vector import Go1SB3VecEnv
+from asmp_envs.estimation.concurrent import (
+    ConcurrentEstimation,
+    EstimationConfig,
+    estimation_error,
+    estimation_reward,
+)
+from asmp_envs.estimation.estimator import OUTPUT_NAMES, Estimator, save_checkpoint
+from asmp_envs.estimation.training import EstimatorTrainer
+from asmp_envs.estimation.wrappers import EstimatorVecEnv
+from asmp_envs.registration import ASMP_VARIANTS
+from asmp_envs.tasks.config import DEFAULT_REWARD_SCALES
+
+SMALL = {"tile_rows": 6, "tile_cols": 6}
+
+
+def test_estimation_reward_formula_on_hand_made_values():
+    est = np.zeros((2, 7))
+    tgt = np.zeros((2, 7))
+    est[:, 0], tgt[:, 0] = [1.0, 2.0], [1.5, 0.5]  # friction errors 0.5 and 1.5 (scale 1)
+    est[:, 1], tgt[:, 1] = [0.01, 0.0], [0.03, 0.0]  # roughness error 0.02 m = 1 scale unit
+    np.testing.assert_allclose(estimation_error(est, tgt, ("friction",)), [0.25, 2.25])
+    np.testing.assert_allclose(estimation_error(est, tgt, ("friction", "roughness")), [1.25, 2.25])
+    sq = EstimationConfig("active", ("friction",))
+    np.testing.assert_allclose(estimation_reward(np.array([0.25, 2.25]), sq), [-0.075, -0.675])
+    ex = EstimationConfig("active", ("friction",), reward_scale=2.0, reward_form="exp", reward_sigma=0.5)
+    np.testing.assert_allclose(estimation_reward(np.array([0.25]), ex), [2.0 * np.exp(-0.5)])
+
+
+def test_active_reward_puts_the_estimation_term_inside_the_combination():
+    class Cfg:
+        reward_scales = DEFAULT_REWARD_SCALES
+        reward_combination = "positive_exp"
+        negative_reward_sigma = 0.02
+
+    cfg = EstimationConfig("active", ("friction",), history_length=2)
+    ce = ConcurrentEstimation(1, cfg, Estimator(2))
+    ce.estimate = np.zeros((1, 7))
+    ce.estimate[0, 0] = 1.0
+    info = {f"reward_{t}": np.zeros(1) for t in DEFAULT_REWARD_SCALES}
+    info["reward_tracking_lin_vel"] = np.array([0.02])
+    info["reward_torques"] = np.array([-0.001])
+    info.update(
+        terrain_friction=np.array([2.0]), terrain_roughness=np.zeros(1),
+        base_lin_vel=np.zeros((1, 3)), displacement=np.zeros((1, 2)),
+    )  # fmt: skip
+    target, total, extra = ce.score(info, Cfg, dt=0.02)
+    r_est = -0.3 * 1.0**2 * 0.02
+    np.testing.assert_allclose(extra["reward_estimation"], [r_est])
+    np.testing.assert_allclose(total, [0.02 * np.exp((-0.001 + r_est) / 0.02)])
+    assert target[0, 0] == 2.0
+
+
+@pytest.mark.parametrize("env_id", list(ASMP_VARIANTS))
+def test_every_variant_makes_standalone_and_reports_estimates(env_id):
+    env = gym.make(env_id, **SMALL)
+    obs, info = env.reset(seed=0)
+    variant = ASMP_VARIANTS[env_id]["variant"]
+    assert obs.shape == ((47,) if variant == "nose" else (52,))
+    obs, reward, _, _, info = env.step(env.action_space.sample())
+    assert info["estimate"].shape == (7,)
+    assert np.isfinite(info["estimation_error"])
+    assert ("reward_estimation" in info) == (variant == "active")
+    if variant != "nose":
+        np.testing.assert_allclose(obs[47:], info["estimate"][:5])
+
+
+def _collect(env: EstimatorVecEnv, trainer: EstimatorTrainer, steps: int, seed: int) -> None:
+    rng = np.random.default_rng(seed)
+    env.reset()
+    for t in range(steps):
+        # a slow random walk of the joint targets: the feet press and slip on every tile
+        a = np.clip(0.6 * np.sin(0.15 * t + rng.uniform(0, 6, (env.num_envs, 1)) + np.arange(12)), -1, 1)
+        env.step(a + 0.2 * rng.uniform(-1, 1, a.shape))
+
+
+def test_briefly_trained_estimator_beats_a_constant_on_heldout_friction():
+    torch.manual_seed(0)
+    cfg = EstimationConfig("passive", ("friction", "roughness"), history_length=10)
+    env = EstimatorVecEnv(
+        Go1SB3VecEnv(64, seed=0, friction_range=(0.25, 2.0), episode_length_s=4.0, **SMALL), cfg, Estimator(10)
+    )
+    trainer = EstimatorTrainer(env.estimator, 64, learning_rate=1e-3, epochs=30, batch_size=1024, heldout_every=4)
+    env.recorder = trainer
+    for seed in range(3):
+        _collect(env, trainer, 150, seed)
+        stats = trainer.fit()
+    _collect(env, trainer, 150, 99)
+    held = np.concatenate(trainer._held)
+    hist = np.concatenate(trainer._hist)[held]
+    mu = np.concatenate(trainer._target)[held][:, 0]
+    pred = env.estimator.predict(hist)[:, 0]
+    constant = np.mean(np.concatenate(trainer._target)[~held][:, 0])
+    mse_est, mse_const = np.mean((pred - mu) ** 2), np.mean((constant - mu) ** 2)
+    assert stats["heldout_loss"] > 0
+    assert mse_est < 0.8 * mse_const, (mse_est, mse_const)
+
+
+def test_checkpoint_from_another_variant_is_refused(tmp_path):
+    est = Estimator(30)
+    path = tmp_path / "est.pt"
+    save_checkpoint(path, est, "passive", ("friction", "roughness"))
+    env = gym.make("ASMP-Go1-Passive-v0", estimator_path=str(path), **SMALL)
+    loaded = env.get_wrapper_attr("estimator").state_dict()["estimate_head.weight"]
+    torch.testing.assert_close(loaded, est.state_dict()["estimate_head.weight"])
+    with pytest.raises(ValueError, match="variant: checkpoint has 'passive', the env needs 'active'"):
+        gym.make("ASMP-Go1-Active-v0", estimator_path=str(path), **SMALL)
+    with pytest.raises(ValueError, match="history_length"):
+        gym.make("ASMP-Go1-Passive-v0", estimator_path=str(path), history_length=10, **SMALL)
+    with pytest.raises(FileNotFoundError):
+        gym.make("ASMP-Go1-Passive-v0", estimator_path=str(tmp_path / "missing.pt"), **SMALL)
+
+
+def test_estimator_outputs_layout():
+    assert OUTPUT_NAMES[:2] == ("friction", "roughness") and len(OUTPUT_NAMES) == 7
+    x = torch.zeros(3, 30, 47)
+    assert Estimator(30)(x).shape == (3, 7)
+
