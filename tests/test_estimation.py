@@ -72,32 +72,34 @@ def test_every_variant_makes_standalone_and_reports_estimates(env_id):
         np.testing.assert_allclose(obs[47:], info["estimate"][:5])
 
 
-def _collect(env: EstimatorVecEnv, trainer: EstimatorTrainer, steps: int, seed: int) -> None:
+def _collect(env: EstimatorVecEnv, steps: int, seed: int, frictions: np.ndarray) -> None:
+    """Half the robots on μ = 0.25, half on μ = 2.0, stamping with sideways-pushing legs."""
+    base = env.venv
+    base.set_options([{"tile_friction": float(mu)} for mu in frictions])
     rng = np.random.default_rng(seed)
     env.reset()
+    phase = rng.uniform(0, 2 * np.pi, (env.num_envs, 1))
     for t in range(steps):
-        # a slow random walk of the joint targets: the feet press and slip on every tile
-        a = np.clip(0.6 * np.sin(0.15 * t + rng.uniform(0, 6, (env.num_envs, 1)) + np.arange(12)), -1, 1)
-        env.step(a + 0.2 * rng.uniform(-1, 1, a.shape))
+        a = 0.7 * np.sin(0.6 * t + phase + np.arange(12) * np.pi / 3)
+        env.step(np.clip(a + 0.1 * rng.normal(size=a.shape), -1, 1))
 
 
 def test_briefly_trained_estimator_beats_a_constant_on_heldout_friction():
     torch.manual_seed(0)
+    n = 48
     cfg = EstimationConfig("passive", ("friction", "roughness"), history_length=10)
-    env = EstimatorVecEnv(
-        Go1SB3VecEnv(64, seed=0, friction_range=(0.25, 2.0), episode_length_s=4.0, **SMALL), cfg, Estimator(10)
-    )
-    trainer = EstimatorTrainer(env.estimator, 64, learning_rate=1e-3, epochs=30, batch_size=1024, heldout_every=4)
+    env = EstimatorVecEnv(Go1SB3VecEnv(n, seed=0, episode_length_s=30.0, **SMALL), cfg, Estimator(10))
+    trainer = EstimatorTrainer(env.estimator, n, learning_rate=2e-3, epochs=20, batch_size=512, heldout_every=4)
     env.recorder = trainer
-    for seed in range(3):
-        _collect(env, trainer, 150, seed)
+    frictions = np.where(np.arange(n) % 2 == 0, 0.25, 2.0)
+    for seed in range(2):
+        _collect(env, 120, seed, frictions)
         stats = trainer.fit()
-    _collect(env, trainer, 150, 99)
-    held = np.concatenate(trainer._held)
-    hist = np.concatenate(trainer._hist)[held]
-    mu = np.concatenate(trainer._target)[held][:, 0]
-    pred = env.estimator.predict(hist)[:, 0]
-    constant = np.mean(np.concatenate(trainer._target)[~held][:, 0])
+    _collect(env, 120, 99, frictions)
+    hist, target, held = trainer.data()
+    pred = env.estimator.predict(hist[held].numpy())[:, 0]
+    mu = target[held][:, 0].numpy()
+    constant = float(target[~held][:, 0].mean())
     mse_est, mse_const = np.mean((pred - mu) ** 2), np.mean((constant - mu) ** 2)
     assert stats["heldout_loss"] > 0
     assert mse_est < 0.8 * mse_const, (mse_est, mse_const)

@@ -6,6 +6,7 @@ A run folder holds ``<env>.zip`` (or ``best_model.zip`` / ``rl_model_<N>_steps.z
 
 from __future__ import annotations
 
+import re
 from dataclasses import dataclass, field
 from pathlib import Path
 from typing import Any
@@ -49,6 +50,25 @@ class Agent:
         return env
 
 
+def _load_yaml(path: Path) -> dict[str, Any]:
+    if not path.is_file():
+        return {}
+    with open(path) as f:
+        return dict(yaml.load(f, Loader=yaml.UnsafeLoader) or {})  # rl-zoo3 writes OrderedDicts
+
+
+def hook_task_kwargs(config_path: Path) -> dict[str, Any]:
+    """The ``task_kwargs`` that a run's YAML gave ``zoo.hooks.batched_env``, if any."""
+    if not config_path.is_file():
+        return {}
+    config = _load_yaml(config_path)
+    wrappers = config.get("vec_env_wrapper") or []
+    for item in wrappers if isinstance(wrappers, list) else [wrappers]:
+        if isinstance(item, dict) and "zoo.hooks.batched_env" in item:
+            return dict((item["zoo.hooks.batched_env"] or {}).get("task_kwargs") or {})
+    return {}
+
+
 def find_model(run_dir: Path, env_id: str, which: str = "final") -> Path:
     candidates = {"final": run_dir / f"{env_id}.zip", "best": run_dir / "best_model.zip"}
     path = candidates.get(which, run_dir / which)
@@ -67,14 +87,16 @@ def load_agent(run_dir: str | Path, which: str = "final", device: str = "cpu") -
     if env_id not in gym.registry:
         raise ValueError(f"{run_dir} is not a run of a registered env (got {env_id!r})")
     params = run_dir / env_id
-    args = yaml.safe_load((params / "args.yml").read_text()) if (params / "args.yml").exists() else {}
+    args = _load_yaml(params / "args.yml")
     env_kwargs = dict(gym.spec(env_id).kwargs)
+    env_kwargs.update(hook_task_kwargs(params / "config.yml"))
     env_kwargs.update((args or {}).get("env_kwargs") or {})
     est_kwargs, task_kwargs = split_kwargs(env_kwargs)
     model_path = find_model(run_dir, env_id, which)
     model = ALGOS[algo].load(model_path, device=device)
     obs_rms, clip_obs = None, 10.0
-    vn = params / "vecnormalize.pkl"
+    m = re.match(r"rl_model_(\d+)_steps$", model_path.stem)
+    vn = run_dir / f"rl_model_vecnormalize_{m.group(1)}_steps.pkl" if m else params / "vecnormalize.pkl"
     if vn.is_file():
         import pickle
 

@@ -10,6 +10,9 @@ YAML trains the same thing as ``python -m zoo.train``.
 from __future__ import annotations
 
 from pathlib import Path
+from typing import Any
+
+import gymnasium as gym
 
 from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecMonitor
 
@@ -36,12 +39,19 @@ def batched_env(
     num_envs: int = 1024,
     eval_num_envs: int = 16,
     info_keys: tuple[str, ...] = ("terrain_friction", "terrain_roughness"),
+    task_kwargs: dict[str, Any] | None = None,
 ) -> VecEnv:
-    """Build the batched env for ``venv``'s env id and kwargs (``venv`` is closed)."""
+    """Build the batched env for ``venv``'s env id and kwargs (``venv`` is closed).
+
+    ``task_kwargs`` are training-time task settings from the YAML (for example lighter action
+    penalties); ``--env-kwargs`` on the command line still win over them.
+    """
     if not isinstance(venv, DummyVecEnv):
         raise TypeError("zoo.hooks.batched_env expects rl-zoo3's DummyVecEnv (--vec-env dummy)")
     spec = venv.envs[0].unwrapped.spec
-    kwargs = dict(spec.kwargs)
+    registered = dict(gym.spec(spec.id).kwargs)
+    given = {k: v for k, v in spec.kwargs.items() if k not in registered or registered[k] != v}
+    kwargs = {**registered, **(task_kwargs or {}), **given}
     kwargs.pop("render_mode", None)
     est_kwargs, task_kwargs = split_kwargs(kwargs)
     estimator_path = kwargs.get("estimator_path")

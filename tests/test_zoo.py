@@ -1,0 +1,144 @@
+"""The zoo through its CLI in subprocesses, as rl-zoo3's own tests do."""
+
+import json
+import os
+import subprocess
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+import torch
+
+from asmp_envs.registration import ASMP_VARIANTS
+
+ROOT = Path(__file__).resolve().parent.parent
+TINY = [
+    "--env-kwargs", "tile_rows:6", "tile_cols:6",
+    "-params", "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 32, 'eval_num_envs': 4}}]",
+    "n_steps:16", "batch_size:128", "n_epochs:2",
+]  # fmt: skip
+
+
+def run(args: list[str], cwd: Path, module: str | None = "zoo.train") -> subprocess.CompletedProcess:
+    """``python -m module args`` (or ``python args`` for module None) in a fresh process."""
+    env = {**os.environ, "MUJOCO_GL": "egl", "PYTHONPATH": str(ROOT)}
+    cmd = [sys.executable, *(["-m", module] if module else []), *args]
+    proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=600)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    return proc
+
+
+def train(tmp: Path, env_id: str, steps: int = 2048, extra: list[str] = ()) -> Path:
+    run(["--algo", "ppo", "--env", env_id, "-n", str(steps), "-f", "logs", "--eval-freq", "-1", *TINY, *extra], tmp)
+    runs = sorted((tmp / "logs" / "ppo").glob(f"{env_id}_*"), key=lambda p: int(p.name.rsplit("_", 1)[1]))
+    return runs[-1]
+
+
+@pytest.fixture(scope="module")
+def active_run(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("zoo")
+    return train(tmp, "ASMP-Go1-Active-v0", steps=4096, extra=["--save-freq", "1024", "--seed", "3"])
+
+
+@pytest.mark.parametrize("env_id", [e for e in ASMP_VARIANTS if e != "ASMP-Go1-Active-v0"])
+def test_each_variant_trains_through_the_cli(tmp_path, env_id):
+    run_dir = train(tmp_path, env_id)
+    for name in (f"{env_id}.zip", "estimator.pt", f"{env_id}/vecnormalize.pkl", f"{env_id}/config.yml"):
+        assert (run_dir / name).is_file(), name
+
+
+def test_active_run_folder(active_run):
+    env_id = "ASMP-Go1-Active-v0"
+    for name in (f"{env_id}.zip", "estimator.pt", f"{env_id}/vecnormalize.pkl", f"{env_id}/config.yml"):
+        assert (active_run / name).is_file(), name
+    ckpts = sorted(active_run.glob("rl_model_*_steps.zip"))
+    assert ckpts
+    for ckpt in ckpts:
+        steps = ckpt.stem.split("_")[2]
+        assert (active_run / f"estimator_{steps}_steps.pt").is_file()
+        assert (active_run / f"rl_model_vecnormalize_{steps}_steps.pkl").is_file()
+    ckpt = torch.load(active_run / "estimator.pt", weights_only=False)
+    assert ckpt["metadata"]["variant"] == "active" and ckpt["extra"]["num_updates"] > 0
+
+
+PROBE = """
+import sys, numpy as np, torch
+from zoo.agent import load_agent, predict
+agent = load_agent(sys.argv[1])
+rng = np.random.default_rng(0)
+hist = rng.normal(size=(8, agent.estimator.history_length, 47)).astype(np.float32)
+obs = rng.normal(size=(8, agent.model.observation_space.shape[0]))
+np.savez(sys.argv[2], actions=predict(agent, obs), estimates=agent.estimator.predict(hist))
+"""
+
+
+def test_reload_in_a_fresh_process_gives_the_same_actions_and_estimates(active_run, tmp_path):
+    outs = []
+    for i in range(2):
+        out = tmp_path / f"probe{i}.npz"
+        run(["-c", PROBE, str(active_run), str(out)], tmp_path, module=None)
+        outs.append(np.load(out))
+    np.testing.assert_array_equal(outs[0]["actions"], outs[1]["actions"])
+    np.testing.assert_array_equal(outs[0]["estimates"], outs[1]["estimates"])
+    from zoo.agent import load_agent, predict
+
+    agent = load_agent(active_run)
+    rng = np.random.default_rng(0)
+    hist = rng.normal(size=(8, agent.estimator.history_length, 47)).astype(np.float32)
+    obs = rng.normal(size=(8, agent.model.observation_space.shape[0]))
+    np.testing.assert_allclose(predict(agent, obs), outs[0]["actions"], rtol=0, atol=1e-6)
+    np.testing.assert_allclose(agent.estimator.predict(hist), outs[0]["estimates"], rtol=0, atol=1e-6)
+
+
+def test_continue_training_restores_steps_estimator_and_optimizer(active_run, tmp_path):
+    from stable_baselines3 import PPO
+
+    ckpt = sorted(active_run.glob("rl_model_*_steps.zip"), key=lambda p: int(p.stem.split("_")[2]))[-1]
+    steps = int(ckpt.stem.split("_")[2])
+    old = torch.load(active_run / f"estimator_{steps}_steps.pt", weights_only=False)
+    new_run = train(tmp_path, "ASMP-Go1-Active-v0", steps=1024, extra=["-i", str(ckpt)])
+    model = PPO.load(new_run / "ASMP-Go1-Active-v0.zip")
+    assert model.num_timesteps >= steps + 1024
+    new = torch.load(new_run / "estimator.pt", weights_only=False)
+    assert new["extra"]["num_updates"] > old["extra"]["num_updates"]
+    assert new["extra"]["num_samples"] > old["extra"]["num_samples"]
+    adam_old = old["optimizer"]["state"][0]["step"]
+    adam_new = new["optimizer"]["state"][0]["step"]
+    assert float(adam_new) > float(adam_old)
+
+
+def test_resume_flag_continues_from_the_last_checkpoint(active_run, tmp_path):
+    proc = run(["--resume", str(active_run), "-n", "512", "-f", str(tmp_path / "logs"), "--eval-freq", "-1", *TINY], tmp_path)
+    assert "Resuming from" in proc.stdout
+
+
+def test_rl_zoo3_train_runs_our_id_with_the_estimator(tmp_path):
+    args = ["--algo", "ppo", "--env", "ASMP-Go1-Active-v0", "--gym-packages", "asmp_envs",
+            "-conf", str(ROOT / "hyperparams" / "ppo.yml"), "-n", "1024", "-f", "logs", "--eval-freq", "-1", *TINY]  # fmt: skip
+    run(args, tmp_path, module="rl_zoo3.train")
+    run_dir = next((tmp_path / "logs" / "ppo").glob("ASMP-Go1-Active-v0_*"))
+    assert (run_dir / "estimator.pt").is_file()
+    assert (run_dir / "ASMP-Go1-Active-v0" / "vecnormalize.pkl").is_file()
+
+
+def test_evaluate_and_enjoy(active_run, tmp_path):
+    run([str(active_run), "--num-envs", "4", "--seconds", "1", "--commands", "1.0", "--out", str(tmp_path)], tmp_path, module="zoo.evaluate")
+    result = json.loads((tmp_path / "evaluation.json").read_text())
+    cmd = result["commands"][0]
+    for key in ("mean_speed_error", "survival", "mean_return", "mean_abs_torque", "friction_error_by_bin", "odometry"):
+        assert key in cmd
+    assert (tmp_path / "tracking.png").is_file() and (tmp_path / "estimator_error.png").is_file()
+    video = tmp_path / "v.mp4"
+    run([str(active_run), "--seconds", "0.5", "--size", "120", "160", "--out", str(video)], tmp_path, module="zoo.enjoy")
+    assert video.stat().st_size > 1000
+
+
+def test_unknown_env_id_suggests_the_closest(tmp_path):
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    proc = subprocess.run(
+        [sys.executable, "-m", "zoo.train", "--env", "ASMP-Go1-Activ-v0", "-n", "10"],
+        cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert proc.returncode != 0
+    assert "ASMP-Go1-Active-v0" in proc.stdout + proc.stderr
