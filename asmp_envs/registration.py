@@ -22,16 +22,18 @@ def register_envs() -> None:
     register_asmp_envs()
 
 
+def _register(env_id: str, kwargs: dict, **entry_points: str) -> None:
+    if env_id not in gym.registry:
+        gym.register(id=env_id, max_episode_steps=MAX_EPISODE_STEPS, kwargs=dict(kwargs), **entry_points)
+
+
 def register_base_envs() -> None:
     for env_id, kwargs in BASE_TASKS.items():
-        if env_id in gym.registry:
-            continue
-        gym.register(
-            id=env_id,
+        _register(
+            env_id,
+            kwargs,
             entry_point="asmp_envs.envs.go1_env:Go1Env",
             vector_entry_point="asmp_envs.envs.vector:Go1VectorEnv",
-            max_episode_steps=MAX_EPISODE_STEPS,
-            kwargs=dict(kwargs),
         )
 
 
@@ -47,11 +49,6 @@ ASMP_VARIANTS: dict[str, dict] = {
 
 def register_asmp_envs() -> None:
     for env_id, kwargs in ASMP_VARIANTS.items():
-        if env_id in gym.registry:
-            continue
-        gym.register(
-            id=env_id,
-            entry_point="asmp_envs.estimation.wrappers:make_asmp_env",
-            max_episode_steps=MAX_EPISODE_STEPS,
-            kwargs={**BASE_TASKS["Go1Terrain-v0"], **kwargs},
+        _register(
+            env_id, {**BASE_TASKS["Go1Terrain-v0"], **kwargs}, entry_point="asmp_envs.estimation.wrappers:make_asmp_env"
         )

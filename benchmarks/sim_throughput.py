@@ -26,7 +26,14 @@ from asmp_envs.envs import Go1SB3VecEnv
 RESULTS = Path(__file__).parent / "results"
 
 
-def time_steps(step, n_envs: int, seconds: float, rng: np.random.Generator) -> dict:
+def time_steps(env, n_envs: int, seconds: float, rng: np.random.Generator) -> dict:
+    """Step an SB3 VecEnv with uniform random actions for ``seconds``; close it."""
+
+    def step(a):
+        env.step_async(a)
+        env.step_wait()
+
+    env.reset()
     actions = rng.uniform(-1, 1, (n_envs, 12)).astype(np.float32)
     for _ in range(5):  # warm up
         step(actions)
@@ -35,6 +42,7 @@ def time_steps(step, n_envs: int, seconds: float, rng: np.random.Generator) -> d
         step(rng.uniform(-1, 1, (n_envs, 12)).astype(np.float32))
         steps += 1
     dt = time.perf_counter() - t0
+    env.close()
     env_steps = steps * n_envs / dt
     return {"env_steps_per_s": env_steps, "physics_steps_per_s": 4 * env_steps, "seconds": dt}
 
@@ -89,24 +97,10 @@ def main() -> None:
     for env_id in ("Go1Friction-v0", "Go1Terrain-v0"):
         kwargs = asmp_envs.registration.BASE_TASKS[env_id]
         batched = Go1SB3VecEnv(num_envs=args.num_envs, seed=0, **kwargs)
-        batched.reset()
-
-        def step_batched(a, env=batched):
-            env.step_async(a)
-            env.step_wait()
-
-        b = time_steps(step_batched, args.num_envs, args.seconds, rng)
-        batched.close()
+        b = time_steps(batched, args.num_envs, args.seconds, rng)
         dummy = DummyVecEnv([lambda env_id=env_id: gym.make(env_id) for _ in range(args.num_single)])
         dummy.seed(0)
-        dummy.reset()
-
-        def step_dummy(a, env=dummy):
-            env.step_async(a)
-            env.step_wait()
-
-        d = time_steps(step_dummy, args.num_single, args.seconds, rng)
-        dummy.close()
+        d = time_steps(dummy, args.num_single, args.seconds, rng)
         result["envs"][env_id] = {
             "batched": {"num_envs": args.num_envs, **b},
             "dummy_vec_env": {"num_envs": args.num_single, **d},

@@ -15,6 +15,7 @@ from __future__ import annotations
 import argparse
 import json
 import platform
+import sys
 import time
 from pathlib import Path
 
@@ -136,9 +137,7 @@ def main() -> None:
     p.add_argument("--save-freq", type=int, default=2_000_000)
     args, extra = p.parse_known_args()
     check = WalkCheck(args.check_every, args.max_minutes, args.out)
-    check.command = "python benchmarks/time_to_walk.py " + " ".join(
-        f"--{k.replace('_', '-')} {v}" for k, v in vars(args).items() if k not in ("out", "log_folder")
-    )
+    check.command = " ".join(["python", "benchmarks/time_to_walk.py", *sys.argv[1:]])
     ASMPExperimentManager.extra_callbacks = [check]
     train.main(
         ["--algo", "ppo", "--env", ENV_ID, "--seed", str(args.seed), "-n", str(10**9), "-f", args.log_folder,

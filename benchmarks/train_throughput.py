@@ -99,7 +99,9 @@ def main() -> None:
     n_steps = ppo_kwargs(1)["n_steps"]
 
     batched = VecNormalize(
-        VecMonitor(EstimatorVecEnv(Go1SB3VecEnv(args.num_envs, seed=0, **task_kwargs), cfg, Estimator(cfg.history_length)))
+        VecMonitor(
+            EstimatorVecEnv(Go1SB3VecEnv(args.num_envs, seed=0, **task_kwargs), cfg, Estimator(cfg.history_length))
+        )
     )
     per_iter = n_steps * args.num_envs
     b = run(batched, args.iterations * per_iter, per_iter, estimator_callback=True)
@@ -118,7 +120,7 @@ def main() -> None:
             "num_envs": args.num_single,
             "env_steps_per_s": d,
             "estimator_trained": False,
-            "note": "single envs each run their own estimator inference; training it is left out (a lower bound on cost)",
+            "note": "each single env runs its own estimator inference; its training is left out (a lower bound)",
         },
         "speedup": b / d,
         "target_env_steps_per_s": 12000,

@@ -6,6 +6,14 @@
 # env, replaced by zoo.hooks.batched_env), so a rollout is 21 x 1024 = 21504 steps and a
 # minibatch 5376; the networks are 128-128 ELU (the 512-256-128 of legged_gym runs at a quarter of
 # the speed here, GUIDE §2); lr decays linearly 1e-3 -> 0; initial action std 0.5.
+#
+# Training-time task settings (task_kwargs; the env's own defaults stay the paper's): the reward
+# total is clipped at zero (legged_gym) instead of walk-these-ways' positive * exp(negative / 0.02),
+# and the two gait terms weigh 1.0 instead of 4.0. With the paper's settings, Passive-SE stood or
+# drifted backwards for 3M steps in every trial here; with these it tracked 1 m/s within
+# 0.19 m/s after 4.5M steps (benchmarks/results/time_to_walk_trials/). For the paper's exact
+# reward: --env-kwargs reward_combination:"'positive_exp'" reward_scales:"{}" (command-line
+# env kwargs win over task_kwargs).
 default: &go1
   n_envs: 1
   n_timesteps: !!float 2e7
@@ -26,6 +34,9 @@ default: &go1
     - zoo.hooks.batched_env:
         num_envs: 1024
         eval_num_envs: 16
+        task_kwargs:
+          reward_combination: clip
+          reward_scales: {feet_swing: 1.0, feet_stance: 1.0}
 
 Go1Friction-v0: *go1
 Go1Roughness-v0: *go1

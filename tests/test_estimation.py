@@ -125,3 +125,21 @@ def test_estimator_outputs_layout():
     x = torch.zeros(3, 30, 47)
     assert Estimator(30)(x).shape == (3, 7)
 
+
+def test_oracle_variant_observes_the_true_parameters():
+    cfg = EstimationConfig("oracle", ("friction", "roughness"))
+    env = EstimatorVecEnv(Go1SB3VecEnv(4, seed=0, episode_length_s=0.2, **SMALL), cfg, Estimator(30))
+    obs = env.reset()
+    info = env.last_info
+    np.testing.assert_allclose(obs[:, 47], info["terrain_friction"])
+    for _ in range(12):  # through an autoreset: the new episode's parameters, not the old ones
+        obs, _, dones, _ = env.step(np.zeros((4, 12)))
+        if dones.any():
+            break
+    assert dones.all()
+    task = env.venv.task
+    np.testing.assert_allclose(obs[:, 50:52], task.reset_info()["base_lin_vel"][:, :2])
+    single = gym.make("ASMP-Go1-Passive-v0", variant="oracle", **SMALL)
+    o, info = single.reset(seed=0)
+    o, *_, info = single.step(np.zeros(12))
+    assert o[47] == pytest.approx(info["terrain_friction"])

@@ -109,13 +109,16 @@ def test_continue_training_restores_steps_estimator_and_optimizer(active_run, tm
 
 
 def test_resume_flag_continues_from_the_last_checkpoint(active_run, tmp_path):
-    proc = run(["--resume", str(active_run), "-n", "512", "-f", str(tmp_path / "logs"), "--eval-freq", "-1", *TINY], tmp_path)
+    proc = run(
+        ["--resume", str(active_run), "-n", "512", "-f", str(tmp_path / "logs"), "--eval-freq", "-1", *TINY], tmp_path
+    )
     assert "Resuming from" in proc.stdout
 
 
 def test_rl_zoo3_train_runs_our_id_with_the_estimator(tmp_path):
-    args = ["--algo", "ppo", "--env", "ASMP-Go1-Active-v0", "--gym-packages", "asmp_envs",
-            "-conf", str(ROOT / "hyperparams" / "ppo.yml"), "-n", "1024", "-f", "logs", "--eval-freq", "-1", *TINY]  # fmt: skip
+    conf = str(ROOT / "hyperparams" / "ppo.yml")
+    args = ["--algo", "ppo", "--env", "ASMP-Go1-Active-v0", "--gym-packages", "asmp_envs", "-conf", conf,
+            "-n", "1024", "-f", "logs", "--eval-freq", "-1", *TINY]  # fmt: skip
     run(args, tmp_path, module="rl_zoo3.train")
     run_dir = next((tmp_path / "logs" / "ppo").glob("ASMP-Go1-Active-v0_*"))
     assert (run_dir / "estimator.pt").is_file()
@@ -123,14 +126,20 @@ def test_rl_zoo3_train_runs_our_id_with_the_estimator(tmp_path):
 
 
 def test_evaluate_and_enjoy(active_run, tmp_path):
-    run([str(active_run), "--num-envs", "4", "--seconds", "1", "--commands", "1.0", "--out", str(tmp_path)], tmp_path, module="zoo.evaluate")
+    run(
+        [str(active_run), "--num-envs", "4", "--seconds", "1", "--commands", "1.0", "--out", str(tmp_path)],
+        tmp_path,
+        module="zoo.evaluate",
+    )
     result = json.loads((tmp_path / "evaluation.json").read_text())
     cmd = result["commands"][0]
     for key in ("mean_speed_error", "survival", "mean_return", "mean_abs_torque", "friction_error_by_bin", "odometry"):
         assert key in cmd
     assert (tmp_path / "tracking.png").is_file() and (tmp_path / "estimator_error.png").is_file()
     video = tmp_path / "v.mp4"
-    run([str(active_run), "--seconds", "0.5", "--size", "120", "160", "--out", str(video)], tmp_path, module="zoo.enjoy")
+    run(
+        [str(active_run), "--seconds", "0.5", "--size", "120", "160", "--out", str(video)], tmp_path, module="zoo.enjoy"
+    )
     assert video.stat().st_size > 1000
 
 

@@ -154,7 +154,10 @@ def plot(results: dict[str, Any], out_dir: Path) -> list[Path]:
     plt.close(fig)
     if "friction_error_by_bin" in runs[0]:
         fig, ax = plt.subplots(1, 2, figsize=(9, 3.5))
-        for key, axis, label in (("friction_error_by_bin", ax[0], "friction μ"), ("roughness_error_by_bin", ax[1], "roughness (m)")):
+        for key, axis, label in (
+            ("friction_error_by_bin", ax[0], "friction μ"),
+            ("roughness_error_by_bin", ax[1], "roughness (m)"),
+        ):
             for r in runs:
                 bins = r[key]
                 mid = [(b["low"] + b["high"]) / 2 for b in bins]

@@ -13,7 +13,6 @@ from pathlib import Path
 from typing import Any
 
 import gymnasium as gym
-
 from stable_baselines3.common.vec_env import DummyVecEnv, VecEnv, VecMonitor
 
 from asmp_envs.envs.vector import Go1SB3VecEnv

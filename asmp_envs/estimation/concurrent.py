@@ -7,6 +7,8 @@ wrapper (``gym.make("ASMP-Go1-Active-v0")``). Variants (the paper's Section 3):
   trained alongside so that its error can be measured.
 * ``passive``: the policy observes ê.
 * ``active``: passive plus the estimation reward on the targeted parameters.
+* ``oracle`` (an ablation, not in the paper): the policy observes the true e in place of ê,
+  the upper bound of what Passive-SE could get from a perfect estimator.
 
 Estimation reward (Appendix Table 1, the default ``form="squared"``):
 ``r_est = w · Σ_{p in targets} ((e_p − ê_p) / s_p)²`` with w = −0.3 and s_p the fixed target scale;
@@ -24,7 +26,7 @@ import numpy as np
 from asmp_envs.estimation.estimator import ESTIMATE_NAMES, OUTPUT_NAMES, TARGET_SCALES, Estimator
 from asmp_envs.tasks.locomotion import combine_rewards
 
-VARIANTS = ("nose", "passive", "active")
+VARIANTS = ("nose", "passive", "active", "oracle")
 TARGETABLE = ("friction", "roughness")
 REWARD_FORMS = ("squared", "exp")
 
@@ -54,7 +56,7 @@ class EstimationConfig:
 
     @property
     def observes_estimate(self) -> bool:
-        return self.variant in ("passive", "active")
+        return self.variant in ("passive", "active", "oracle")
 
     @property
     def rewarded(self) -> bool:
@@ -114,10 +116,15 @@ class ConcurrentEstimation:
         self.estimate = self.estimator.predict(self.history)
         return self.estimate
 
-    def policy_obs(self, obs: np.ndarray, estimate: np.ndarray | None = None) -> np.ndarray:
+    def policy_obs(self, obs: np.ndarray, estimate: np.ndarray | None = None, truth: np.ndarray | None = None):
+        """The policy's observation: ``obs`` plus ê (or, for ``oracle``, the true ``truth``)."""
         if not self.cfg.observes_estimate:
             return obs
         est = self.estimate if estimate is None else estimate
+        if self.cfg.variant == "oracle":
+            if truth is None:
+                raise ValueError("the oracle variant needs the true parameters")
+            est = truth
         return np.concatenate([obs, est[:, : len(ESTIMATE_NAMES)]], axis=1)
 
     def score(

@@ -16,7 +16,7 @@ from stable_baselines3.common.vec_env import VecEnvWrapper
 
 from asmp_envs.envs.go1_env import Go1Env
 from asmp_envs.envs.vector import Go1SB3VecEnv
-from asmp_envs.estimation.concurrent import ConcurrentEstimation, EstimationConfig
+from asmp_envs.estimation.concurrent import ConcurrentEstimation, EstimationConfig, targets_from_info
 from asmp_envs.estimation.estimator import ESTIMATE_NAMES, Estimator, estimator_from_checkpoint
 from asmp_envs.tasks.locomotion import OBS_DIM
 
@@ -74,7 +74,7 @@ class EstimatorVecEnv(VecEnvWrapper):
     def reset(self) -> np.ndarray:
         obs = self.venv.reset()
         self.estimation.reset(np.arange(self.num_envs), obs)
-        return self.estimation.policy_obs(obs)
+        return self.estimation.policy_obs(obs, truth=targets_from_info(self.venv.last_info))
 
     def step_wait(self):
         obs, reward, dones, infos = self.venv.step_wait()
@@ -92,12 +92,16 @@ class EstimatorVecEnv(VecEnvWrapper):
         info.update(extra)
         if self.recorder is not None:
             self.recorder.record(self.estimation.history, target, info["diverged"])
+        truth = target
         if len(ended):
-            terminal = self.estimation.policy_obs(final[ended], est[ended])
+            terminal = self.estimation.policy_obs(final[ended], est[ended], target[ended])
             for k, i in enumerate(ended):
                 infos[i]["terminal_observation"] = terminal[k]
             self.estimation.reset(ended, obs[ended])
-        return self.estimation.policy_obs(obs), reward, dones, infos
+            if self.cfg.variant == "oracle":  # the reset robots' parameters, not the ended episodes'
+                truth = target.copy()
+                truth[ended] = targets_from_info(task.reset_info(ended))
+        return self.estimation.policy_obs(obs, truth=truth), reward, dones, infos
 
 
 class EstimatorWrapper(gym.Wrapper, gym.utils.RecordConstructorArgs):
@@ -147,37 +151,31 @@ class EstimatorWrapper(gym.Wrapper, gym.utils.RecordConstructorArgs):
         self.estimation.reset(np.array([0]), obs[None])
         info = dict(info)
         info["estimate"] = self.estimation.estimate[0].copy()
-        return self.estimation.policy_obs(obs[None])[0], info
+        truth = targets_from_info({k: np.asarray(v)[None] for k, v in info.items()})
+        return self.estimation.policy_obs(obs[None], truth=truth)[0], info
 
     def step(self, action):
         obs, reward, terminated, truncated, info = self.env.step(action)
         self.estimation.push(obs[None])
         task = self.env.unwrapped.task
         batched = {k: np.asarray(v)[None] for k, v in info.items()}
-        _, total, extra = self.estimation.score(batched, task.cfg, task.dt)
+        truth, total, extra = self.estimation.score(batched, task.cfg, task.dt)
         if total is not None and not info["diverged"]:
             reward = float(total[0])
         info = dict(info)
         for k, v in extra.items():
             info[k] = v[0].item() if np.ndim(v[0]) == 0 else v[0]
-        return self.estimation.policy_obs(obs[None])[0], reward, terminated, truncated, info
+        return self.estimation.policy_obs(obs[None], truth=truth)[0], reward, terminated, truncated, info
 
 
-def make_asmp_env(
-    variant: str = "active",
-    targets: tuple[str, ...] | list[str] = ("friction",),
-    estimator_path: str | None = None,
-    history_length: int = 30,
-    reward_scale: float = -0.3,
-    reward_form: str = "squared",
-    reward_sigma: float = 1.0,
-    **task_kwargs: Any,
-) -> gym.Env:
-    """Entry point of the ``ASMP-Go1-*`` ids: ``Go1Env(**task_kwargs)`` in an ``EstimatorWrapper``."""
-    return EstimatorWrapper(
-        Go1Env(**task_kwargs), variant, targets, estimator_path, history_length, reward_scale,
-        reward_form, reward_sigma,
-    )  # fmt: skip
+def make_asmp_env(**kwargs: Any) -> gym.Env:
+    """Entry point of the ``ASMP-Go1-*`` ids: ``Go1Env`` in an ``EstimatorWrapper``.
+
+    Estimation kwargs (``variant``, ``targets``, ``history_length``, ``reward_*``,
+    ``estimator_path``) go to the wrapper, everything else to the task.
+    """
+    est_kwargs, task_kwargs = split_kwargs(kwargs)
+    return EstimatorWrapper(Go1Env(**task_kwargs), estimator_path=kwargs.get("estimator_path"), **est_kwargs)
 
 
 def split_kwargs(kwargs: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
