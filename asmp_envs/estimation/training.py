@@ -158,6 +158,17 @@ def find_estimator_env(env: VecEnv) -> EstimatorVecEnv:
     return env
 
 
+def run_folder(env: VecEnv) -> str:
+    """Where the env's monitor writes (rl-zoo3's run folder, via zoo.hooks), else the cwd."""
+    while True:
+        writer = getattr(env, "results_writer", None)
+        if writer is not None:
+            return os.path.dirname(writer.file_handler.name)
+        if not isinstance(env, VecEnvWrapper):
+            return "."
+        env = env.venv
+
+
 def estimator_checkpoint_for(agent_path: str | Path) -> Path:
     """The estimator file that belongs to a model zip (final or ``rl_model_<N>_steps``)."""
     agent_path = Path(agent_path)
@@ -206,7 +217,7 @@ class EstimatorCallback(BaseCallback):
         self.trainer = EstimatorTrainer(env.estimator, env.num_envs, **self.trainer_kwargs)
         env.recorder = self.trainer
         if self.save_path is None:
-            self.save_path = self.logger.dir or "."
+            self.save_path = run_folder(self.training_env)
         if self.resume_from:
             path = estimator_checkpoint_for(self.resume_from)
             ckpt = load_checkpoint(path)
