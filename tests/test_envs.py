@@ -246,15 +246,55 @@ def test_rgb_array_render_headless():
 
 
 def test_displacement_integrates_to_the_base_path():
+    from asmp_envs.estimation.odometry import integrate_odometry
+
     env = Go1Env(command=(1.0, 0, 0), **SMALL)
     _, info = env.reset(seed=2)
-    start, yaw = info["base_pos"][:2].copy(), info["base_yaw"]
-    pos = start.copy()
+    start, yaws, disps = info["base_pos"][:2].copy(), [info["base_yaw"]], []
     rng = np.random.default_rng(0)
     for _ in range(50):
         _, _, _, _, info = env.step(0.3 * rng.uniform(-1, 1, 12))
-        c, s = np.cos(yaw), np.sin(yaw)
-        d = info["displacement"]
-        pos += [c * d[0] - s * d[1], s * d[0] + c * d[1]]
-        yaw = info["base_yaw"]
-    np.testing.assert_allclose(pos, info["base_pos"][:2], atol=1e-9)
+        disps.append(info["displacement"])
+        yaws.append(info["base_yaw"])
+    path = integrate_odometry(np.array(disps), np.array(yaws[:-1]), start)
+    np.testing.assert_allclose(path[-1], info["base_pos"][:2], atol=1e-9)
+    batched = integrate_odometry(np.stack([disps, disps], 1), np.stack([yaws[:-1]] * 2, 1))
+    np.testing.assert_allclose(batched[:, 1], path - start, atol=1e-12)
+    with pytest.raises(ValueError, match="do not match"):
+        integrate_odometry(np.zeros((5, 2)), np.zeros(4))
+
+
+def test_domain_randomisation_reaches_the_model():
+    task = Go1TerrainTask(2, TaskConfig(added_mass_range=(2.0, 2.0), motor_strength_range=(0.5, 0.5), **SMALL))
+    task.seed([0, 1], [np.random.default_rng(0), np.random.default_rng(1)])
+    task.reset()
+    m = task.model
+    trunk = task.scene.trunk_body_id
+    np.testing.assert_allclose(task.batch.expanded("body_mass")[:, trunk], m.body_mass[trunk] + 2.0)
+    gain, force = task.batch.expanded("actuator_gainprm")[:, :, 0], task.batch.expanded("actuator_forcerange")
+    np.testing.assert_allclose(gain, np.broadcast_to(0.5 * m.actuator_gainprm[:, 0], gain.shape))
+    np.testing.assert_allclose(force, np.broadcast_to(0.5 * m.actuator_forcerange, force.shape))
+    _, _, _, _, info = task.step(np.zeros((2, 12)), autoreset=False)
+    np.testing.assert_allclose(info["added_mass"], 2.0)
+
+
+def test_towed_box_is_tied_by_its_rope():
+    import mujoco
+
+    from asmp_envs.sim.scene import add_towed_box, build_scene
+    from asmp_envs.sim.terrain import make_tile_world
+
+    scene = build_scene(make_tile_world(rows=2, cols=2), add_towed_box(mass=5.0, rope_length=0.8))
+    m = scene.model
+    m.opt.gravity[:] = 0  # the trunk flies forward at 1 m/s; only the rope can move the box
+    d = mujoco.MjData(m)
+    d.qpos[2] = 0.6
+    mujoco.mj_forward(m, d)
+    box = m.body("payload").id
+    x0 = d.xpos[box][0]
+    for _ in range(200):
+        d.qvel[0] = 1.0
+        mujoco.mj_step(m, d)
+    assert m.body("payload").mass[0] == pytest.approx(5.0)
+    assert d.ten_length[m.tendon("rope").id] <= 0.8 + 0.02
+    assert d.xpos[box][0] - x0 > 0.5

@@ -143,3 +143,12 @@ def test_oracle_variant_observes_the_true_parameters():
     o, info = single.reset(seed=0)
     o, *_, info = single.step(np.zeros(12))
     assert o[47] == pytest.approx(info["terrain_friction"])
+
+
+def test_wrapper_docstring_example_runs():
+    import doctest
+
+    from asmp_envs.estimation import wrappers
+
+    result = doctest.testmod(wrappers)
+    assert result.attempted > 0 and result.failed == 0

@@ -23,6 +23,7 @@ from tqdm import tqdm
 
 from asmp_envs.envs.vector import Go1SB3VecEnv
 from asmp_envs.estimation.estimator import OUTPUT_NAMES
+from asmp_envs.estimation.odometry import integrate_odometry
 
 FRICTION_BINS = np.array([0.25, 0.75, 1.25, 1.75, 2.25, 2.75, 3.0001])
 ROUGHNESS_BINS = np.array([0.0, 0.005, 0.015, 0.025, 0.035, 0.0451])
@@ -65,8 +66,7 @@ def evaluate_tracking(
     fr_err = [[] for _ in range(len(FRICTION_BINS) - 1)]
     ro_err = [[] for _ in range(len(ROUGHNESS_BINS) - 1)]
     odo_steps = int(round(odometry_seconds / task.dt))
-    odo_est = np.zeros((n, 2))
-    odo_true = np.zeros((n, 2))
+    odo_est, odo_true, odo_yaw = [], [], []
     has_estimate = False
     prev_yaw = task.prev_yaw.copy()  # the displacement of a step is in the previous step's yaw frame
     iterator = tqdm(range(steps), desc="evaluate", leave=False, disable=not show_progress)
@@ -94,9 +94,9 @@ def evaluate_tracking(
                 fr_err[bmu[i]].append(err_mu[i])
                 ro_err[br[i]].append(err_r[i])
             if t < odo_steps:  # heading from the IMU, translation from the estimator
-                c, s = np.cos(prev_yaw), np.sin(prev_yaw)
-                for arr, d in ((odo_est, est[:, 5:7]), (odo_true, tgt[:, 5:7])):
-                    arr[a] += np.stack([c * d[:, 0] - s * d[:, 1], s * d[:, 0] + c * d[:, 1]], axis=1)[a]
+                odo_est.append(est[:, 5:7] * a[:, None])
+                odo_true.append(tgt[:, 5:7] * a[:, None])
+                odo_yaw.append(prev_yaw)
         prev_yaw = info["base_yaw"].copy()
         fell |= info["fell"] & a
         alive &= ~dones
@@ -116,8 +116,11 @@ def evaluate_tracking(
     if has_estimate:
         out["friction_error_by_bin"] = _bins(FRICTION_BINS, fr_err)
         out["roughness_error_by_bin"] = _bins(ROUGHNESS_BINS, ro_err)
-        dist = np.linalg.norm(odo_true, axis=1)
-        drift = np.linalg.norm(odo_est - odo_true, axis=1)
+        yaws = np.array(odo_yaw)
+        est_path = integrate_odometry(np.array(odo_est), yaws)[-1]
+        true_path = integrate_odometry(np.array(odo_true), yaws)[-1]
+        dist = np.linalg.norm(true_path, axis=1)
+        drift = np.linalg.norm(est_path - true_path, axis=1)
         out["odometry"] = {
             "seconds": odometry_seconds,
             "mean_drift_m": float(drift.mean()),
