@@ -95,7 +95,7 @@ def main() -> None:
     torch.set_num_threads(2)
     spec = gym.spec(ENV_ID)
     est_kwargs, task_kwargs = split_kwargs(dict(spec.kwargs))
-    cfg = EstimationConfig(**{k: tuple(v) if k == "targets" else v for k, v in est_kwargs.items()})
+    cfg = EstimationConfig.from_kwargs(est_kwargs)
     n_steps = ppo_kwargs(1)["n_steps"]
 
     batched = VecNormalize(

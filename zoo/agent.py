@@ -105,7 +105,7 @@ def load_agent(run_dir: str | Path, which: str = "final", device: str = "cpu") -
         obs_rms, clip_obs = saved.obs_rms, saved.clip_obs
     estimation = estimator = None
     if est_kwargs:
-        estimation = EstimationConfig(**{k: tuple(v) if k == "targets" else v for k, v in est_kwargs.items()})
+        estimation = EstimationConfig.from_kwargs(est_kwargs)
         est_path = estimator_checkpoint_for(model_path)
         if not est_path.is_file():
             est_path = run_dir / "estimator.pt"

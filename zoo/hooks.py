@@ -57,16 +57,15 @@ def batched_env(
     monitor = _monitor_path(venv)
     is_eval = monitor is None
     seeds = getattr(venv, "_seeds", [None])
-    seed = seeds[0] if seeds and seeds[0] is not None else None
-    if is_eval and seed is not None:
-        seed += EVAL_SEED_OFFSET
+    base_seed = seeds[0] if seeds and seeds[0] is not None else None
+    seed = base_seed + EVAL_SEED_OFFSET if is_eval and base_seed is not None else base_seed
     venv.close()
     n = eval_num_envs if is_eval else num_envs
     env: VecEnv = Go1SB3VecEnv(num_envs=n, seed=seed, info_keys=() if is_eval else info_keys, **task_kwargs)
     if est_kwargs:
-        cfg = EstimationConfig(**{k: tuple(v) if k == "targets" else v for k, v in est_kwargs.items()})
+        cfg = EstimationConfig.from_kwargs(est_kwargs)
         key = f"{spec.id}:{sorted(kwargs.items())}"
         if key not in _SHARED_ESTIMATORS:
-            _SHARED_ESTIMATORS[key] = make_estimator(cfg, estimator_path, seed=seed or 0)
+            _SHARED_ESTIMATORS[key] = make_estimator(cfg, estimator_path, seed=base_seed or 0)
         env = EstimatorVecEnv(env, cfg, _SHARED_ESTIMATORS[key])
     return VecMonitor(env, filename=monitor)

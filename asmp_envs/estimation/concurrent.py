@@ -54,6 +54,11 @@ class EstimationConfig:
         if self.reward_form == "exp" and not self.reward_sigma > 0:
             raise ValueError(f"reward_sigma must be > 0, got {self.reward_sigma}")
 
+    @classmethod
+    def from_kwargs(cls, kwargs: dict) -> EstimationConfig:
+        """From an env id's estimation kwargs (JSON lists allowed for ``targets``)."""
+        return cls(**{k: tuple(v) if k == "targets" else v for k, v in kwargs.items()})
+
     @property
     def observes_estimate(self) -> bool:
         return self.variant in ("passive", "active", "oracle")
