@@ -151,3 +151,18 @@ def test_unknown_env_id_suggests_the_closest(tmp_path):
     )  # fmt: skip
     assert proc.returncode != 0
     assert "ASMP-Go1-Active-v0" in proc.stdout + proc.stderr
+
+
+def test_train_defaults_and_explicit_flags_win():
+    from zoo.train import DEFAULT_ENV, build_argv
+
+    argv = build_argv([])
+    assert argv[argv.index("--env") + 1] == DEFAULT_ENV == "ASMP-Go1-Active-v0"
+    assert argv[argv.index("--algo") + 1] == "ppo"
+    assert argv[argv.index("--gym-packages") + 1] == "asmp_envs"
+    assert argv[argv.index("-conf") + 1].endswith("hyperparams/ppo.yml") and "-P" in argv
+    argv = build_argv(["--env", "ASMP-Go1-Passive-v0", "-conf", "x.yml"])
+    assert argv.count("--env") == 1 and argv[argv.index("--env") + 1] == "ASMP-Go1-Passive-v0"
+    assert argv.count("-conf") == 1
+    with pytest.raises(SystemExit, match="no hyperparameters"):
+        build_argv(["--algo", "qrdqn"])
