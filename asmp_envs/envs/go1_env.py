@@ -36,7 +36,8 @@ class Go1Env(gym.Env):
 
     Physics: MuJoCo, 5 ms step, 4 substeps per action (a 50 Hz policy), implicitfast
     integrator, PGS solver with 10 iterations, elliptic friction cones (pyramidal cones make
-    contact soft at high μ: the feet sank 7 cm at μ = 3). Tiles win MuJoCo's friction priority,
+    contact soft at high μ: the feet sank 9.5 cm at μ = 3 in a zero-action stance,
+    ``benchmarks/results/friction_cones.json``). Tiles win MuJoCo's friction priority,
     so the tile's μ is the contact's μ.
 
     Registered ids: ``Go1Friction-v0`` (flat, μ ~ U(0.25, 3.0) per tile), ``Go1Roughness-v0``

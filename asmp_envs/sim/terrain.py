@@ -29,9 +29,8 @@ import mujoco
 import numpy as np
 
 TILE_PRIORITY = 1
-# Heightfield sample spacing (m). MuJoCo collides a foot with every triangle prism under it, so
-# a finer grid costs time (0.04 m ran at about half the speed of 0.1 m) without changing the
-# roughness the robot feels: the noise lattice is 0.1 m.
+# Heightfield sample spacing (m): the noise lattice's, so a finer grid would add triangles (more
+# prisms under each foot) without adding roughness.
 HFIELD_SPACING = 0.1
 TERRAIN_CONTYPE, TERRAIN_CONAFFINITY = 0, 1
 
