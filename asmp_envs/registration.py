@@ -50,5 +50,8 @@ ASMP_VARIANTS: dict[str, dict] = {
 def register_asmp_envs() -> None:
     for env_id, kwargs in ASMP_VARIANTS.items():
         _register(
-            env_id, {**BASE_TASKS["Go1Terrain-v0"], **kwargs}, entry_point="asmp_envs.estimation.wrappers:make_asmp_env"
+            env_id,
+            {**BASE_TASKS["Go1Terrain-v0"], **kwargs},
+            entry_point="asmp_envs.estimation.wrappers:make_asmp_env",
+            vector_entry_point="asmp_envs.estimation.wrappers:make_asmp_vec_env",
         )

@@ -152,3 +152,36 @@ def test_wrapper_docstring_example_runs():
 
     result = doctest.testmod(wrappers)
     assert result.attempted > 0 and result.failed == 0
+
+
+def test_batched_gymnasium_variant_matches_single_envs():
+    n, seed = 4, 20
+    vec = gym.make_vec("ASMP-Go1-Active-v0", num_envs=n, **SMALL)
+    singles = [gym.make("ASMP-Go1-Active-v0", **SMALL) for _ in range(n)]
+    assert vec.single_observation_space.shape == (52,)
+    vobs, _ = vec.reset(seed=seed)
+    sobs = np.array([e.reset(seed=seed + i)[0] for i, e in enumerate(singles)])
+    np.testing.assert_allclose(vobs, sobs, atol=1e-5)
+    rng = np.random.default_rng(0)
+    for _ in range(30):
+        actions = 0.3 * rng.uniform(-1, 1, (n, 12))
+        vobs, vrew, vterm, vtrunc, vinfo = vec.step(actions)
+        results = [e.step(a) for e, a in zip(singles, actions, strict=True)]
+        assert not (vterm | vtrunc).any()
+        np.testing.assert_allclose(vobs, np.array([r[0] for r in results]), atol=1e-5)
+        np.testing.assert_allclose(vrew, [r[1] for r in results], rtol=1e-4, atol=1e-7)
+        np.testing.assert_allclose(vinfo["reward_estimation"], [r[4]["reward_estimation"] for r in results], rtol=1e-4)
+
+
+def test_batched_gymnasium_variant_autoreset_gives_final_policy_obs():
+    vec = gym.make_vec("ASMP-Go1-Passive-v0", num_envs=3, episode_length_s=0.1, **SMALL)
+    vec.reset(seed=0)
+    for _ in range(5):
+        obs, _, term, trunc, info = vec.step(np.zeros((3, 12)))
+        if (term | trunc).any():
+            break
+    assert (term | trunc).all()
+    assert info["final_obs"].shape == (3, 52) and np.isfinite(info["final_obs"]).all()
+    np.testing.assert_allclose(info["final_obs"][:, 47:], info["estimate"][:, :5])  # ê of the last step
+    np.testing.assert_allclose(obs[:, 47:], vec.estimation.estimate[:, :5])  # ê of the fresh histories
+    assert not np.allclose(obs[:, 47:], info["final_obs"][:, 47:])

@@ -121,6 +121,34 @@ class ConcurrentEstimation:
         self.estimate = self.estimator.predict(self.history)
         return self.estimate
 
+    def step(self, obs: np.ndarray, done: np.ndarray, info: dict[str, np.ndarray], task, recorder=None):
+        """Follow one batched task step (same-step autoreset); ``info`` gains the estimates.
+
+        Returns the policy observations, the reward with the estimation term combined in (None
+        when the variant is not rewarded), the policy observations that ended the episodes of
+        the robots in ``ended``, and ``ended``. ``recorder`` (an ``EstimatorTrainer``) gets the
+        step's (history, target) pairs.
+        """
+        ended = np.flatnonzero(done)
+        final = obs.copy()
+        if len(ended):
+            final[ended] = info["final_obs"][ended]
+        est = self.push(final)
+        target, total, extra = self.score(info, task.cfg, task.dt)
+        if total is not None:
+            total[info["diverged"]] = 0.0
+        info.update(extra)
+        if recorder is not None:
+            recorder.record(self.history, target, info["diverged"])
+        truth, terminal = target, None
+        if len(ended):
+            terminal = self.policy_obs(final[ended], est[ended], target[ended])
+            self.reset(ended, obs[ended])
+            if self.cfg.variant == "oracle":  # the reset robots' parameters, not the ended episodes'
+                truth = target.copy()
+                truth[ended] = targets_from_info(task.reset_info(ended))
+        return self.policy_obs(obs, truth=truth), total, terminal, ended
+
     def policy_obs(self, obs: np.ndarray, estimate: np.ndarray | None = None, truth: np.ndarray | None = None):
         """The policy's observation: ``obs`` plus ê (or, for ``oracle``, the true ``truth``)."""
         if not self.cfg.observes_estimate:

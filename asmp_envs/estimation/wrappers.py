@@ -12,10 +12,12 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
+from gymnasium.vector import VectorEnv, VectorWrapper
+from gymnasium.vector.utils import batch_space
 from stable_baselines3.common.vec_env import VecEnvWrapper
 
 from asmp_envs.envs.go1_env import Go1Env
-from asmp_envs.envs.vector import Go1SB3VecEnv
+from asmp_envs.envs.vector import Go1SB3VecEnv, Go1VectorEnv
 from asmp_envs.estimation.concurrent import ConcurrentEstimation, EstimationConfig, targets_from_info
 from asmp_envs.estimation.estimator import ESTIMATE_NAMES, Estimator, estimator_from_checkpoint
 from asmp_envs.tasks.locomotion import OBS_DIM
@@ -78,30 +80,47 @@ class EstimatorVecEnv(VecEnvWrapper):
 
     def step_wait(self):
         obs, reward, dones, infos = self.venv.step_wait()
-        info = self.venv.last_info
-        final = obs.copy()
-        ended = np.flatnonzero(dones)
+        pobs, total, terminal, ended = self.estimation.step(
+            obs, dones, self.venv.last_info, self.venv.task, self.recorder
+        )
+        for k, i in enumerate(ended):
+            infos[i]["terminal_observation"] = terminal[k]
+        return pobs, reward if total is None else total.astype(np.float32), dones, infos
+
+
+class EstimatorVectorEnv(VectorWrapper):
+    """Batched variant wrapper over the Gymnasium ``Go1VectorEnv`` (``gym.make_vec`` of an ASMP id).
+
+    Same-step autoreset like the env it wraps: ``info['final_obs']`` holds the policy
+    observations (with ê) that ended the episodes of the robots in ``info['_final_obs']``.
+    """
+
+    def __init__(self, env: Go1VectorEnv, cfg: EstimationConfig, estimator: Estimator) -> None:
+        super().__init__(env)
+        self.cfg = cfg
+        self.estimation = ConcurrentEstimation(env.num_envs, cfg, estimator)
+        self.single_observation_space = policy_observation_space(cfg)
+        self.observation_space = batch_space(self.single_observation_space, env.num_envs)
+
+    @property
+    def estimator(self) -> Estimator:
+        return self.estimation.estimator
+
+    def reset(self, *, seed=None, options=None):
+        obs, info = self.env.reset(seed=seed, options=options)
+        mask = (options or {}).get("reset_mask")
+        ids = np.arange(self.num_envs) if mask is None else np.flatnonzero(mask)
+        self.estimation.reset(ids, obs[ids])
+        return self.estimation.policy_obs(obs, truth=targets_from_info(info)), info
+
+    def step(self, actions):
+        obs, reward, terminated, truncated, info = self.env.step(actions)
+        pobs, total, terminal, ended = self.estimation.step(obs, terminated | truncated, info, self.env.task)
         if len(ended):
-            final[ended] = info["final_obs"][ended]
-        est = self.estimation.push(final)
-        task = self.venv.task
-        target, total, extra = self.estimation.score(info, task.cfg, task.dt)
-        if total is not None:
-            total[info["diverged"]] = 0.0
-            reward = total.astype(np.float32)
-        info.update(extra)
-        if self.recorder is not None:
-            self.recorder.record(self.estimation.history, target, info["diverged"])
-        truth = target
-        if len(ended):
-            terminal = self.estimation.policy_obs(final[ended], est[ended], target[ended])
-            for k, i in enumerate(ended):
-                infos[i]["terminal_observation"] = terminal[k]
-            self.estimation.reset(ended, obs[ended])
-            if self.cfg.variant == "oracle":  # the reset robots' parameters, not the ended episodes'
-                truth = target.copy()
-                truth[ended] = targets_from_info(task.reset_info(ended))
-        return self.estimation.policy_obs(obs, truth=truth), reward, dones, infos
+            final = np.zeros_like(pobs)
+            final[ended] = terminal
+            info["final_obs"] = final
+        return pobs, reward if total is None else total, terminated, truncated, info
 
 
 class EstimatorWrapper(gym.Wrapper, gym.utils.RecordConstructorArgs):
@@ -156,16 +175,15 @@ class EstimatorWrapper(gym.Wrapper, gym.utils.RecordConstructorArgs):
 
     def step(self, action):
         obs, reward, terminated, truncated, info = self.env.step(action)
-        self.estimation.push(obs[None])
-        task = self.env.unwrapped.task
         batched = {k: np.asarray(v)[None] for k, v in info.items()}
-        truth, total, extra = self.estimation.score(batched, task.cfg, task.dt)
-        if total is not None and not info["diverged"]:
+        pobs, total, _, _ = self.estimation.step(obs[None], np.zeros(1, bool), batched, self.env.unwrapped.task)
+        if total is not None:
             reward = float(total[0])
         info = dict(info)
-        for k, v in extra.items():
-            info[k] = v[0].item() if np.ndim(v[0]) == 0 else v[0]
-        return self.estimation.policy_obs(obs[None], truth=truth)[0], reward, terminated, truncated, info
+        for k in ("estimate", "estimation_target", "estimation_error", "estimation_error_all", "reward_estimation"):
+            if k in batched:
+                info[k] = batched[k][0].item() if np.ndim(batched[k][0]) == 0 else batched[k][0]
+        return pobs[0], reward, terminated, truncated, info
 
 
 def make_asmp_env(**kwargs: Any) -> gym.Env:
@@ -176,6 +194,14 @@ def make_asmp_env(**kwargs: Any) -> gym.Env:
     """
     est_kwargs, task_kwargs = split_kwargs(kwargs)
     return EstimatorWrapper(Go1Env(**task_kwargs), estimator_path=kwargs.get("estimator_path"), **est_kwargs)
+
+
+def make_asmp_vec_env(num_envs: int = 256, max_episode_steps: int | None = None, **kwargs: Any) -> VectorEnv:
+    """Vector entry point of the ``ASMP-Go1-*`` ids: ``Go1VectorEnv`` in an ``EstimatorVectorEnv``."""
+    est_kwargs, task_kwargs = split_kwargs(kwargs)
+    cfg = EstimationConfig.from_kwargs(est_kwargs)
+    env = Go1VectorEnv(num_envs=num_envs, max_episode_steps=max_episode_steps, **task_kwargs)
+    return EstimatorVectorEnv(env, cfg, make_estimator(cfg, kwargs.get("estimator_path")))
 
 
 def split_kwargs(kwargs: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
