@@ -298,3 +298,16 @@ def test_towed_box_is_tied_by_its_rope():
     assert m.body("payload").mass[0] == pytest.approx(5.0)
     assert d.ten_length[m.tendon("rope").id] <= 0.8 + 0.02
     assert d.xpos[box][0] - x0 > 0.5
+
+
+def test_cameras_render_and_the_overhead_camera_moves():
+    env = Go1Env(render_mode="rgb_array", render_size=(120, 160), **SMALL)
+    env.reset(seed=0)
+    renderer = env._renderer
+    views = {cam: renderer.render(0, cam) for cam in ("track", "overhead", "robot_camera")}
+    for img in views.values():
+        assert img.shape == (120, 160, 3) and img.std() > 5
+    renderer.set_camera_pose("overhead", [4.0, 4.0, 6.0], xyaxes=[1, 0, 0, 0, 1, 0])
+    moved = renderer.render(0, "overhead")
+    assert np.abs(moved.astype(int) - views["overhead"].astype(int)).mean() > 5
+    env.close()
