@@ -221,14 +221,14 @@ class Go1Env(gym.Env):
         super().reset(seed=seed)
         self.task.seed([0], [self.np_random])
         self.task.reset(None, options)
-        return self.task.obs[0].copy(), _first(self.task.reset_info())
+        return self.task.obs[0].copy(), first_of_batch(self.task.reset_info())
 
     def step(self, action):
         action = np.asarray(action, dtype=float)
         if action.shape != (12,):
             raise ValueError(f"action must have shape (12,), got {action.shape}")
         obs, reward, terminated, truncated, info = self.task.step(action[None], autoreset=False)
-        return obs[0], float(reward[0]), bool(terminated[0]), bool(truncated[0]), _first(info)
+        return obs[0], float(reward[0]), bool(terminated[0]), bool(truncated[0]), first_of_batch(info)
 
     def render(self):
         if self.render_mode == "rgb_array":
@@ -239,7 +239,7 @@ class Go1Env(gym.Env):
         self._renderer.close()
 
 
-def _first(info: dict[str, np.ndarray]) -> dict[str, Any]:
+def first_of_batch(info: dict[str, np.ndarray]) -> dict[str, Any]:
     """The N = 1 view of a batched info dict: numbers as Python scalars, arrays as arrays."""
     out = {}
     for key, value in info.items():

@@ -16,7 +16,7 @@ from gymnasium.vector import VectorEnv, VectorWrapper
 from gymnasium.vector.utils import batch_space
 from stable_baselines3.common.vec_env import VecEnvWrapper
 
-from asmp_envs.envs.go1_env import Go1Env
+from asmp_envs.envs.go1_env import Go1Env, first_of_batch
 from asmp_envs.envs.vector import Go1SB3VecEnv, Go1VectorEnv
 from asmp_envs.estimation.concurrent import ConcurrentEstimation, EstimationConfig, targets_from_info
 from asmp_envs.estimation.estimator import ESTIMATE_NAMES, Estimator, estimator_from_checkpoint
@@ -179,10 +179,8 @@ class EstimatorWrapper(gym.Wrapper, gym.utils.RecordConstructorArgs):
         pobs, total, _, _ = self.estimation.step(obs[None], np.zeros(1, bool), batched, self.env.unwrapped.task)
         if total is not None:
             reward = float(total[0])
-        info = dict(info)
-        for k in ("estimate", "estimation_target", "estimation_error", "estimation_error_all", "reward_estimation"):
-            if k in batched:
-                info[k] = batched[k][0].item() if np.ndim(batched[k][0]) == 0 else batched[k][0]
+        extra = ("estimate", "estimation_target", "estimation_error", "estimation_error_all", "reward_estimation")
+        info = {**info, **first_of_batch({k: batched[k] for k in extra if k in batched})}
         return pobs[0], reward, terminated, truncated, info
 
 

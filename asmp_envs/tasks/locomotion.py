@@ -36,7 +36,6 @@ for _name, _dim in OBS_LAYOUT.items():
     _start += _dim
 OBS_DIM = _start
 
-POSITIVE_TERMS = ("tracking_lin_vel", "tracking_ang_vel", "feet_swing", "feet_stance")
 MAX_JOINT_SPEED = 1e3  # rad/s or m/s: beyond this a simulation counts as diverged
 
 
