@@ -35,8 +35,11 @@ RESULTS = Path(__file__).parent / "results"
 
 
 class WalkCheck(BaseCallback):
-    def __init__(self, check_every: int, max_minutes: float, out: Path, num_robots: int = 64) -> None:
+    def __init__(
+        self, check_every: int, max_minutes: float, out: Path, num_robots: int = 64, total_steps: int | None = None
+    ) -> None:
         super().__init__()
+        self.total_steps = total_steps  # None: stop once it walks; else train on to this many steps
         self.check_every, self.max_s, self.out = check_every, 60 * max_minutes, out
         self.num_robots = num_robots
         self.rows: list[dict] = []
@@ -67,6 +70,8 @@ class WalkCheck(BaseCallback):
             walked = row["mean_speed_error"] < 0.2 and row["falls"] == 0
             if walked and self.passed_at is None:
                 self.passed_at = dict(row)
+                self.stop = self.total_steps is None
+            if self.total_steps is not None and self.num_timesteps >= self.total_steps:
                 self.stop = True
             if train_s > self.max_s:
                 self.stop = True
@@ -89,13 +94,16 @@ class WalkCheck(BaseCallback):
             lambda o: self.model.predict(o, deterministic=True)[0], env, seconds=20.0, show_progress=False
         )
         env.close()
-        return {k: result[k] for k in ("mean_speed_error", "mean_xy_velocity_error", "falls", "survival", "num_robots")}
+        row = {k: result[k] for k in ("mean_speed_error", "mean_xy_velocity_error", "falls", "survival", "num_robots")}
+        if est_env.recorder is not None:  # the concurrent estimator's held-out R² at its last fit
+            row.update({k: v for k, v in est_env.recorder.last_stats.items() if k.startswith("heldout_r2_")})
+        return row
 
     def write(self) -> None:
         self.out.parent.mkdir(parents=True, exist_ok=True)
         result = {
             "command": self.command,
-            "env_id": ENV_ID,
+            "env_id": self.env_id,
             "machine": f"{platform.machine()}, 2 cores",
             "criterion": "mean |vx - 1.0| < 0.2 m/s and no falls, 64 held-out robots, 20 s, mu in [0.5, 3.0]",
             "walked": self.passed_at is not None,
@@ -103,10 +111,10 @@ class WalkCheck(BaseCallback):
             "checks": self.rows,
         }
         self.out.write_text(json.dumps(result, indent=2) + "\n")
-        plot(self.rows, self.out.with_suffix(".png"))
+        plot(self.rows, self.out.with_suffix(".png"), self.env_id)
 
 
-def plot(rows: list[dict], path: Path) -> None:
+def plot(rows: list[dict], path: Path, env_id: str = ENV_ID) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
@@ -119,7 +127,7 @@ def plot(rows: list[dict], path: Path) -> None:
     fig, ax = plt.subplots(1, 2, figsize=(9, 3.5))
     ax[0].plot(steps, [r["mean_speed_error"] for r in rows], "o-")
     ax[0].axhline(0.2, ls="--", c="k")
-    ax[0].set(xlabel="env steps (M)", ylabel="mean |vx - 1| (m/s)", title=f"{ENV_ID}, vx = 1 m/s")
+    ax[0].set(xlabel="env steps (M)", ylabel="mean |vx - 1| (m/s)", title=f"{env_id}, vx = 1 m/s")
     ax[1].plot(minutes, [r["survival"] for r in rows], "o-")
     ax[1].set(xlabel="training wall-clock (min)", ylabel="fraction without a fall", ylim=(0, 1.05))
     fig.tight_layout()
@@ -135,12 +143,17 @@ def main() -> None:
     p.add_argument("--log-folder", default="logs/time_to_walk")
     p.add_argument("--out", type=Path, default=RESULTS / "time_to_walk.json")
     p.add_argument("--save-freq", type=int, default=2_000_000)
+    p.add_argument("--env", default=ENV_ID)
+    p.add_argument(
+        "--total-steps", type=int, default=None, help="train on after walking until this many steps (one run, both measures)"
+    )
     args, extra = p.parse_known_args()
-    check = WalkCheck(args.check_every, args.max_minutes, args.out)
+    check = WalkCheck(args.check_every, args.max_minutes, args.out, total_steps=args.total_steps)
+    check.env_id = args.env
     check.command = " ".join(["python", "benchmarks/time_to_walk.py", *sys.argv[1:]])
     ASMPExperimentManager.extra_callbacks = [check]
     train.main(
-        ["--algo", "ppo", "--env", ENV_ID, "--seed", str(args.seed), "-n", str(10**9), "-f", args.log_folder,
+        ["--algo", "ppo", "--env", args.env, "--seed", str(args.seed), "-n", str(10**9), "-f", args.log_folder,
          "--eval-freq", "-1", "--save-freq", str(args.save_freq), *extra]
     )  # fmt: skip
     check.write()

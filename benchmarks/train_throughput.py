@@ -73,10 +73,22 @@ class Timer(BaseCallback):
         return (self.num_timesteps - self.s0) / (time.perf_counter() - self.t0)
 
 
-def run(env, steps: int, warmup: int, estimator_callback: bool) -> float:
+def estimator_kwargs() -> dict:
+    """The EstimatorCallback settings of hyperparams/ppo.yml."""
+    hp = yaml.safe_load((ROOT / "hyperparams" / "ppo.yml").read_text())["asmp"]
+    (entry,) = hp["callback"]
+    return dict(entry["asmp_envs.estimation.training.EstimatorCallback"])
+
+
+# The estimator training before the replay (one epoch of 4096-batches over each rollout's
+# ~18.8k training pairs: 5 Adam steps), run in the same process as the baseline.
+ONE_EPOCH = {"updates_per_rollout": 5, "batch_size": 4096, "replay_rollouts": 1, "heldout_every": 8}
+
+
+def run(env, steps: int, warmup: int, estimator: dict | None) -> float:
     model = PPO("MlpPolicy", env, **ppo_kwargs(env.num_envs))
     timer = Timer(warmup)
-    callbacks = [timer] + ([EstimatorCallback()] if estimator_callback else [])
+    callbacks = [timer] + ([EstimatorCallback(**estimator)] if estimator is not None else [])
     model.learn(steps + warmup, callback=callbacks)
     env.close()
     return timer.rate()
@@ -98,24 +110,35 @@ def main() -> None:
     cfg = EstimationConfig.from_kwargs(est_kwargs)
     n_steps = ppo_kwargs(1)["n_steps"]
 
-    batched = VecNormalize(
-        VecMonitor(
-            EstimatorVecEnv(Go1SB3VecEnv(args.num_envs, seed=0, **task_kwargs), cfg, Estimator(cfg.history_length))
-        )
-    )
+    def batched_env():
+        est = Estimator(cfg.history_length)
+        return VecNormalize(VecMonitor(EstimatorVecEnv(Go1SB3VecEnv(args.num_envs, seed=0, **task_kwargs), cfg, est)))
+
     per_iter = n_steps * args.num_envs
-    b = run(batched, args.iterations * per_iter, per_iter, estimator_callback=True)
+    b = run(batched_env(), args.iterations * per_iter, per_iter, estimator=estimator_kwargs())
+    b_epoch = run(batched_env(), args.iterations * per_iter, per_iter, estimator=ONE_EPOCH)
 
     dummy = VecNormalize(VecMonitor(DummyVecEnv([lambda: gym.make(ENV_ID) for _ in range(args.num_single)])))
     per_iter_d = n_steps * args.num_single
     budget = max(int(args.iterations * per_iter / 16), 4 * per_iter_d)  # same order of wall-clock
-    d = run(dummy, budget, per_iter_d, estimator_callback=False)
+    d = run(dummy, budget, per_iter_d, estimator=None)
     result = {
         "command": "python benchmarks/train_throughput.py" + (" --quick" if args.quick else ""),
         "machine": f"{platform.machine()}, 2 cores, torch threads 2",
         "date": time.strftime("%Y-%m-%d"),
         "env_id": ENV_ID,
-        "batched": {"num_envs": args.num_envs, "env_steps_per_s": b, "estimator_trained": True},
+        "batched": {
+            "num_envs": args.num_envs,
+            "env_steps_per_s": b,
+            "estimator_trained": True,
+            "estimator": estimator_kwargs(),
+        },
+        "batched_one_epoch_estimator": {
+            "env_steps_per_s": b_epoch,
+            "estimator": ONE_EPOCH,
+            "note": "the estimator training of before the replay, same process",
+        },
+        "replay_vs_one_epoch": b / b_epoch,
         "dummy_vec_env": {
             "num_envs": args.num_single,
             "env_steps_per_s": d,
@@ -127,7 +150,7 @@ def main() -> None:
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=2) + "\n")
-    print(f"batched {b:,.0f} env steps/s, DummyVecEnv {d:,.0f} env steps/s: {b / d:.1f}x; wrote {args.out}")
+    print(f"batched {b:,.0f} env steps/s (one-epoch estimator {b_epoch:,.0f}), DummyVecEnv {d:,.0f} env steps/s: {b / d:.1f}x; wrote {args.out}")
 
 
 if __name__ == "__main__":

@@ -7,13 +7,12 @@
 # minibatch 5376; the networks are 128-128 ELU (the 512-256-128 of legged_gym runs at a quarter of
 # the speed here, GUIDE §2); lr decays linearly 1e-3 -> 0; initial action std 0.5.
 #
-# Training-time task settings (task_kwargs; the env's own defaults stay the paper's): the reward
-# total is clipped at zero (legged_gym) instead of walk-these-ways' positive * exp(negative / 0.02),
-# and the two gait terms weigh 1.0 instead of 4.0. With the paper's settings, Passive-SE stood or
-# drifted backwards for 3M steps in every trial here; with these it tracked 1 m/s within
-# 0.19 m/s after 4.5M steps (benchmarks/results/time_to_walk_trials/). For the paper's exact
-# reward: --env-kwargs reward_combination:"'positive_exp'" reward_scales:"{}" (command-line
-# env kwargs win over task_kwargs).
+# The reward is the env's default, the paper's (walk-these-ways' positive * exp(negative / 0.02)
+# with the gait terms as penalties, grouped by the sign of their value; GUIDE §3).
+#
+# The estimator (EstimatorCallback) takes 32 Adam steps of 1024 pairs per rollout from a replay of
+# the last 4 rollouts (~86k pairs): about 7x the gradient steps of one epoch of 4096-batches, at
+# the measured cost in benchmarks/results/train_throughput.json.
 default: &go1
   n_envs: 1
   n_timesteps: !!float 2e7
@@ -34,9 +33,6 @@ default: &go1
     - zoo.hooks.batched_env:
         num_envs: 1024
         eval_num_envs: 16
-        task_kwargs:
-          reward_combination: clip
-          reward_scales: {feet_swing: 1.0, feet_stance: 1.0}
 
 Go1Friction-v0: *go1
 Go1Roughness-v0: *go1
@@ -46,8 +42,9 @@ asmp: &asmp
   <<: *go1
   callback:
     - asmp_envs.estimation.training.EstimatorCallback:
-        epochs: 1
-        batch_size: 4096
+        updates_per_rollout: 32
+        batch_size: 1024
+        replay_rollouts: 4
         heldout_every: 8
 
 ASMP-Go1-NoSE-v0: *asmp

@@ -11,7 +11,7 @@ from stable_baselines3.common.env_checker import check_env as sb3_check_env
 from asmp_envs.envs import Go1Env, Go1SB3VecEnv, Go1VectorEnv
 from asmp_envs.registration import BASE_TASKS
 from asmp_envs.tasks.config import DEFAULT_REWARD_SCALES, TaskConfig
-from asmp_envs.tasks.locomotion import OBS_DIM, Go1TerrainTask
+from asmp_envs.tasks.locomotion import OBS_DIM, Go1TerrainTask, combine_rewards
 
 ENV_IDS = list(BASE_TASKS)
 SMALL = {"tile_rows": 6, "tile_cols": 6}
@@ -88,9 +88,10 @@ def test_every_reward_term_fires_in_a_random_rollout_and_total_is_the_combinatio
             scaled = {t: info[f"reward_{t}"] for t in DEFAULT_REWARD_SCALES}
             for t, v in scaled.items():
                 fired[t] |= bool(np.any(v != 0))
-                assert np.all(np.sign(v) * np.sign(DEFAULT_REWARD_SCALES[t]) >= 0), t
-            pos = sum(v for t, v in scaled.items() if DEFAULT_REWARD_SCALES[t] > 0)
-            neg = sum(v for t, v in scaled.items() if DEFAULT_REWARD_SCALES[t] < 0)
+                # only the tracking terms are rewards; the gait terms are penalties at scale +4
+                assert np.all(v >= 0) if t.startswith("tracking") else np.all(v <= 0), t
+            pos = sum(v for t, v in scaled.items() if t.startswith("tracking"))
+            neg = sum(v for t, v in scaled.items() if not t.startswith("tracking"))
             expected = {
                 "positive_exp": pos * np.exp(neg / 0.02),
                 "sum": pos + neg,
@@ -123,6 +124,42 @@ def test_every_reward_term_fires_in_a_constructed_state():
     np.testing.assert_allclose(terms["action_rate"], 12 * 1.0**2)
     np.testing.assert_allclose(terms["action_smoothness"], 12 * (0.5 + 1.0 + 0.2) ** 2)
     np.testing.assert_allclose(terms["dof_pos_limits"], 12 * 0.05)
+
+
+def test_gait_terms_are_penalties_that_land_in_the_negative_group():
+    """walk-these-ways' shaped contact terms: force while swinging, motion while standing."""
+    task = Go1TerrainTask(2, TaskConfig(command=(0.0, 0.0, 0.0), **SMALL))
+    task.seed([0, 1], [np.random.default_rng(i) for i in range(2)])
+    task.reset()
+    for _ in range(50):  # settle: all four feet on the ground
+        task.step(np.zeros((2, 12)), autoreset=False)
+    k = task._kinematics()
+    assert (k["foot_force"] > 10).all()
+    # robot 0: every foot should swing (κ = 0) yet carries force; robot 1: every foot should
+    # stand (κ = 1), so force costs nothing, and its feet are given a velocity
+    task.desired_contact = lambda phase=None: (None, np.stack([np.zeros(4), np.ones(4)]))
+    k["foot_vel"] = np.zeros((2, 4, 3))
+    k["foot_vel"][1, :, 2] = 2.0  # vertical foot speed counts too (walk-these-ways' 3-D norm)
+    terms = task._reward_terms(k)
+    f = k["foot_force"][0]
+    np.testing.assert_allclose(terms["feet_swing"][0], -np.mean(1 - np.exp(-(f**2) / 100)))
+    assert terms["feet_swing"][0] < -0.99 and terms["feet_swing"][1] == 0
+    np.testing.assert_allclose(terms["feet_stance"][1], -(1 - np.exp(-4.0 / 10)))
+    assert terms["feet_stance"][0] == 0
+    # combined: the gait penalties sit inside exp(negative / 0.02), scaling the tracking reward
+    scaled = {name: task.cfg.reward_scales[name] * v * task.dt for name, v in terms.items()}
+    total = task.combine_rewards(scaled)
+    pos = scaled["tracking_lin_vel"] + scaled["tracking_ang_vel"]
+    neg = sum(v for name, v in scaled.items() if not name.startswith("tracking"))
+    np.testing.assert_allclose(total, pos * np.exp(neg / 0.02))
+    assert (scaled["feet_swing"] <= 0).all() and (total < pos).all()
+
+
+def test_combination_groups_terms_by_the_sign_of_their_value():
+    scaled = {"a": np.array([0.02, -0.01]), "b": np.array([-0.004, 0.03])}
+    np.testing.assert_allclose(combine_rewards(scaled, "positive_exp", 0.02), [0.02 * np.exp(-0.2), 0.03 * np.exp(-0.5)])
+    np.testing.assert_allclose(combine_rewards(scaled, "sum", 0.02), [0.016, 0.02])
+    np.testing.assert_allclose(combine_rewards({"a": np.array([-0.1])}, "clip", 0.02), [0.0])
 
 
 def test_desired_contact_is_a_smoothed_trot():

@@ -89,20 +89,53 @@ def test_briefly_trained_estimator_beats_a_constant_on_heldout_friction():
     n = 48
     cfg = EstimationConfig("passive", ("friction", "roughness"), history_length=10)
     env = EstimatorVecEnv(Go1SB3VecEnv(n, seed=0, episode_length_s=30.0, **SMALL), cfg, Estimator(10))
-    trainer = EstimatorTrainer(env.estimator, n, learning_rate=2e-3, epochs=20, batch_size=512, heldout_every=4)
+    trainer = EstimatorTrainer(
+        env.estimator, n, learning_rate=2e-3, updates_per_rollout=200, batch_size=512, replay_rollouts=2, heldout_every=4
+    )
     env.recorder = trainer
     frictions = np.where(np.arange(n) % 2 == 0, 0.25, 2.0)
     for seed in range(2):
         _collect(env, 120, seed, frictions)
         stats = trainer.fit()
     _collect(env, 120, 99, frictions)
-    hist, target, held = trainer.data()
+    hist, target, held = trainer.rollout_data()
     pred = env.estimator.predict(hist[held].numpy())[:, 0]
     mu = target[held][:, 0].numpy()
     constant = float(target[~held][:, 0].mean())
     mse_est, mse_const = np.mean((pred - mu) ** 2), np.mean((constant - mu) ** 2)
     assert stats["heldout_loss"] > 0
+    assert stats["heldout_r2_friction"] > 0.2 and stats["heldout_nmse_friction"] < 0.8
     assert mse_est < 0.8 * mse_const, (mse_est, mse_const)
+
+
+def test_trainer_replays_the_last_rollouts_and_scores_only_the_newest_heldout_robots():
+    n, h = 8, 3
+    trainer = EstimatorTrainer(Estimator(h), n, updates_per_rollout=4, batch_size=16, replay_rollouts=2, heldout_every=4)
+    rng = np.random.default_rng(0)
+
+    def rollout(value: float, steps: int = 5) -> None:
+        for _ in range(steps):
+            hist = rng.normal(size=(n, h, 47)).astype(np.float32)
+            target = np.full((n, 7), value)
+            target[:, 0] += rng.normal(size=n)  # a target with variance, for R²
+            trainer.record(hist, target, invalid=np.zeros(n, bool))
+
+    rollout(1.0)
+    stats = trainer.fit()
+    assert trainer.replay_size == 40 and trainer.num_updates == 4
+    assert {"heldout_r2_friction", "heldout_nmse_roughness", "heldout_mse_displacement_x"} <= set(stats)
+    rollout(2.0)
+    trainer.fit()
+    rollout(3.0)  # overwrites the first rollout
+    assert trainer.replay_size == 80
+    values = sorted(set(np.round(trainer._target[:, 1].numpy(), 3)))
+    assert values == [2.0, 3.0]
+    _, target, held = trainer.rollout_data()
+    assert len(target) == 40 and int(held.sum()) == 10  # robots 0 and 4 of 8, 5 steps
+    trainer.fit()
+    assert trainer.num_updates == 12 and trainer.num_samples == 3 * 30
+    with pytest.raises(RuntimeError, match="must not grow"):
+        rollout(4.0, steps=6)
 
 
 def test_checkpoint_from_another_variant_is_refused(tmp_path):

@@ -80,8 +80,8 @@ class Go1Env(gym.Env):
     |------|-----|-----|
     | tracking_lin_vel | exp(−‖v_xy − v^cmd_xy‖² / σ_lin), σ_lin = 0.25 | +1.0 |
     | tracking_ang_vel | exp(−(ω_z − ω^cmd_z)² / σ_ang), σ_ang = 0.25 | +0.5 |
-    | feet_swing | mean_feet (1 − κ) · exp(−f² / 100), f the foot's normal force (N) | +4.0 |
-    | feet_stance | mean_feet κ · exp(−‖v^foot_xy‖² / 10) | +4.0 |
+    | feet_swing | −mean_feet (1 − κ) · (1 − exp(−f² / 100)), f the foot's normal force (N) | +4.0 |
+    | feet_stance | −mean_feet κ · (1 − exp(−‖v^foot‖² / 10)), v^foot the foot's 3-D velocity | +4.0 |
     | dof_pos_limits | Σ_j max(q_lo' − q, 0) + max(q − q_hi', 0), soft limits at 0.9 of the range | −10.0 |
     | torques | Σ τ² | −1e-4 |
     | dof_vel | Σ q̇² | −1e-4 |
@@ -94,13 +94,21 @@ class Go1Env(gym.Env):
     κ is the desired contact state of each foot: with φ the foot's clock phase (offsets FR 0,
     FL 0.5, RR 0.5, RL 0: a trot), remapped so that stance is φ ∈ [0, 0.5),
     κ = Φ(φ)(1 − Φ(φ − 0.5)) + Φ(φ − 1)(1 − Φ(φ − 1.5)) with Φ the normal CDF of σ = 0.07.
-    The paper's Table 1 prints the gait terms with weight −4 and a form that would punish a
-    swinging foot for carrying no force; walk-these-ways, which it follows, rewards them.
+    The two gait terms are walk-these-ways' ``tracking_contacts_shaped_force`` and
+    ``tracking_contacts_shaped_vel`` (``go1_gym/envs/rewards/corl_rewards.py``): penalties, ≤ 0,
+    with scale +4: force on a foot that should swing, motion of a foot that should stand. The
+    paper's Table 1 prints them as [1−κ]·exp(−|f|²/100) and κ·exp(−|v|²/10) with weight −4,
+    which differs from these by a term that depends on the clock alone. walk-these-ways takes
+    |f| as the norm of the foot's contact force; here f is the touch sensor's normal force (the
+    tangential part is at most μ times it, and the term saturates at a few newtons either way).
 
-    Total (``reward_combination``):
+    Total (``reward_combination``), with s_k = w_k r_k dt the scaled terms:
 
     * ``"positive_exp"`` (default, walk-these-ways' ``only_positive_rewards_ji22_style``, the
-      paper's base): r = (Σ_{w_k>0} w_k r_k dt) · exp((Σ_{w_k<0} w_k r_k dt) / 0.02).
+      paper's base): each s_k joins the positive or the negative group **by the sign of its
+      value**, r = (Σ_{s_k>0} s_k) · exp((Σ_{s_k<0} s_k) / 0.02). With the defaults the positive
+      group is the two tracking terms alone; the gait terms, the penalties and Active-SE's
+      estimation term scale the tracking reward down.
     * ``"sum"``: r = Σ_k w_k r_k dt (pays a robot that does badly to fall early).
     * ``"clip"``: r = max(Σ_k w_k r_k dt, 0) (legged_gym).
 

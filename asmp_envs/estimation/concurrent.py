@@ -13,8 +13,8 @@ wrapper (``gym.make("ASMP-Go1-Active-v0")``). Variants (the paper's Section 3):
 Estimation reward (Appendix Table 1, the default ``form="squared"``):
 ``r_est = w · Σ_{p in targets} ((e_p − ê_p) / s_p)²`` with w = −0.3 and s_p the fixed target scale;
 the bounded form of Section 2.1 (``form="exp"``) is ``r_est = c · exp(−Σ_p ((e_p − ê_p)/s_p)² / σ)``.
-Like every task term it is multiplied by dt and joins the task's reward combination by its sign
-(a negative weight goes inside walk-these-ways' exp(Σ negative / 0.02)).
+Like every task term it is multiplied by dt and joins the task's reward combination by the sign
+of its value (the squared form is negative, so it goes inside walk-these-ways' exp(Σ negative / 0.02)).
 """
 
 from __future__ import annotations
@@ -179,6 +179,5 @@ class ConcurrentEstimation:
         extra["reward_estimation"] = r_est
         scaled = {k[len("reward_") :]: v for k, v in info.items() if k.startswith("reward_")}
         scaled["estimation"] = r_est
-        weights = {**task_cfg.reward_scales, "estimation": self.cfg.reward_scale}
-        total = combine_rewards(scaled, weights, task_cfg.reward_combination, task_cfg.negative_reward_sigma)
+        total = combine_rewards(scaled, task_cfg.reward_combination, task_cfg.negative_reward_sigma)
         return target, total, extra

@@ -34,12 +34,28 @@ from asmp_envs.estimation.wrappers import EstimatorVecEnv
 ESTIMATOR_FILE = "estimator.pt"
 
 
+def regression_metrics(pred: torch.Tensor, target: torch.Tensor) -> dict[str, float]:
+    """Per output: MSE in physical units, MSE / Var(target) and R² = 1 − that, on one data set."""
+    mse = ((pred - target) ** 2).mean(dim=0)
+    var = target.var(dim=0, unbiased=False).clamp_min(1e-12)
+    stats: dict[str, float] = {}
+    for i, name in enumerate(OUTPUT_NAMES):
+        stats[f"mse_{name}"] = float(mse[i])
+        stats[f"nmse_{name}"] = float(mse[i] / var[i])
+        stats[f"r2_{name}"] = float(1 - mse[i] / var[i])
+    return stats
+
+
 class EstimatorTrainer:
     """Collects (history, target) pairs and fits the estimator by regression (MSE, normalised).
 
-    The pairs of one rollout go into preallocated tensors (one copy per step, none at fit time);
-    ``fit`` trains ``epochs`` passes over the training robots' pairs, scores the held-out ones
-    and empties the buffer.
+    Pairs go into a ring buffer that holds the last ``replay_rollouts`` rollouts (preallocated at
+    the first rollout's size; one copy per step, none at fit time). Each ``fit`` (once per
+    rollout) takes ``updates_per_rollout`` Adam steps on minibatches of ``batch_size`` drawn
+    uniformly from the training robots' pairs in the buffer, then scores the newest rollout's
+    held-out robots (never trained on). Why a replay and many small steps: the offline fit on a
+    walking policy's data needed ~10k steps to reach what the data holds (GUIDE §2); one epoch
+    over each rollout gave ~5 steps per rollout, ~1.4k in a 6M-step run.
     """
 
     def __init__(
@@ -47,14 +63,19 @@ class EstimatorTrainer:
         estimator: Estimator,
         num_envs: int,
         learning_rate: float = 1e-3,
-        epochs: int = 1,
-        batch_size: int = 4096,
+        updates_per_rollout: int = 32,
+        batch_size: int = 1024,
+        replay_rollouts: int = 4,
         heldout_every: int = 8,
         max_grad_norm: float = 1.0,
+        seed: int = 0,
     ) -> None:
+        if updates_per_rollout < 0 or batch_size < 1 or replay_rollouts < 1:
+            raise ValueError("updates_per_rollout >= 0, batch_size >= 1 and replay_rollouts >= 1 are required")
         self.estimator = estimator
         self.optimizer = torch.optim.Adam(estimator.parameters(), lr=learning_rate)
-        self.epochs, self.batch_size = int(epochs), int(batch_size)
+        self.updates_per_rollout, self.batch_size = int(updates_per_rollout), int(batch_size)
+        self.replay_rollouts = int(replay_rollouts)
         self.max_grad_norm = max_grad_norm
         self.num_envs = num_envs
         self.heldout = np.zeros(num_envs, dtype=bool)
@@ -62,59 +83,104 @@ class EstimatorTrainer:
             self.heldout[::heldout_every] = True
         self.num_updates = 0
         self.num_samples = 0
-        self._hist: torch.Tensor | None = None  # (capacity, H, D)
+        self.last_stats: dict[str, float] = {}
+        self.generator = torch.Generator().manual_seed(seed)
+        self._hist: torch.Tensor | None = None  # (capacity, H, D), a ring
         self._target: torch.Tensor | None = None  # (capacity, 7)
-        self._held = torch.zeros(0, dtype=torch.bool)
-        self._valid = torch.zeros(0, dtype=torch.bool)
-        self._size = 0
+        self._train = torch.zeros(0, dtype=torch.bool)  # valid and not held out
+        self._held_mask = torch.zeros(0, dtype=torch.bool)  # valid and held out
+        self._pos = 0  # next write position
+        self._filled = 0  # slots holding data
+        self._rollout_start = 0  # write position at the start of the current rollout
+        self._rollout_size = 0  # pairs recorded since the last fit
+        self._rollout_capacity = 0  # set by the first rollout
 
     def record(self, history: np.ndarray, target: np.ndarray, invalid: np.ndarray) -> None:
         n = len(history)
-        if self._hist is None or self._size + n > len(self._hist):
-            self._grow(self._size + n, history.shape[1:])
-        sl = slice(self._size, self._size + n)
+        if self._rollout_capacity == 0:  # first rollout: grow until its first fit fixes the size
+            self._append_growing(history, target, invalid)
+            return
+        if self._rollout_size + n > self._rollout_capacity:  # a longer rollout than the first
+            raise RuntimeError("rollouts must not grow after the first one; call fit() once per rollout")
+        idx = (self._pos + torch.arange(n)) % len(self._hist)
+        self._hist[idx] = torch.from_numpy(history)
+        self._target[idx] = torch.from_numpy(target.astype(np.float32))
+        self._train[idx] = torch.from_numpy(~invalid & ~self.heldout[:n])
+        self._held_mask[idx] = torch.from_numpy(~invalid & self.heldout[:n])
+        self._pos = int((self._pos + n) % len(self._hist))
+        self._filled = min(self._filled + n, len(self._hist))
+        self._rollout_size += n
+
+    def _append_growing(self, history: np.ndarray, target: np.ndarray, invalid: np.ndarray) -> None:
+        n = len(history)
+        size = self._rollout_size
+        if self._hist is None or size + n > len(self._hist):
+            capacity = max(size + n, 2 * (len(self._hist) if self._hist is not None else 0))
+            hist = torch.zeros((capacity, *history.shape[1:]), dtype=torch.float32)
+            tgt = torch.zeros((capacity, len(OUTPUT_NAMES)), dtype=torch.float32)
+            train = torch.zeros(capacity, dtype=torch.bool)
+            held = torch.zeros(capacity, dtype=torch.bool)
+            if self._hist is not None:
+                hist[:size], tgt[:size] = self._hist[:size], self._target[:size]
+                train[:size], held[:size] = self._train[:size], self._held_mask[:size]
+            self._hist, self._target, self._train, self._held_mask = hist, tgt, train, held
+        sl = slice(size, size + n)
         self._hist[sl] = torch.from_numpy(history)
         self._target[sl] = torch.from_numpy(target.astype(np.float32))
-        self._held[sl] = torch.from_numpy(self.heldout[:n])
-        self._valid[sl] = torch.from_numpy(~invalid)
-        self._size += n
+        self._train[sl] = torch.from_numpy(~invalid & ~self.heldout[:n])
+        self._held_mask[sl] = torch.from_numpy(~invalid & self.heldout[:n])
+        self._rollout_size += n
+        self._filled = self._pos = self._rollout_size
 
-    def _grow(self, needed: int, shape: tuple[int, ...]) -> None:
-        capacity = max(needed, 2 * (len(self._hist) if self._hist is not None else 0))
-        hist = torch.zeros((capacity, *shape), dtype=torch.float32)
-        target = torch.zeros((capacity, len(OUTPUT_NAMES)), dtype=torch.float32)
+    def _fix_capacity(self) -> None:
+        """After the first rollout: a ring of ``replay_rollouts`` rollouts of its size."""
+        r = self._rollout_size
+        capacity = r * self.replay_rollouts
+        hist = torch.zeros((capacity, *self._hist.shape[1:]), dtype=torch.float32)
+        tgt = torch.zeros((capacity, len(OUTPUT_NAMES)), dtype=torch.float32)
+        train = torch.zeros(capacity, dtype=torch.bool)
         held = torch.zeros(capacity, dtype=torch.bool)
-        valid = torch.zeros(capacity, dtype=torch.bool)
-        if self._hist is not None and self._size:
-            hist[: self._size] = self._hist[: self._size]
-            target[: self._size] = self._target[: self._size]
-            held[: self._size] = self._held[: self._size]
-            valid[: self._size] = self._valid[: self._size]
-        self._hist, self._target, self._held, self._valid = hist, target, held, valid
-
-    def data(self) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
-        """(history, target, held-out mask) of the valid pairs recorded since the last fit."""
-        keep = self._valid[: self._size]
-        return self._hist[: self._size][keep], self._target[: self._size][keep], self._held[: self._size][keep]
+        hist[:r], tgt[:r], train[:r], held[:r] = self._hist[:r], self._target[:r], self._train[:r], self._held_mask[:r]
+        self._hist, self._target, self._train, self._held_mask = hist, tgt, train, held
+        self._rollout_capacity = r
+        self._pos = r % capacity
+        self._filled = r
 
     def _normalised_loss(self, hist: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
         pred = self.estimator(hist)
         return ((pred - target / self.estimator.target_scale) ** 2).mean(dim=0)  # per output
 
+    def newest_rollout(self) -> torch.Tensor:
+        """Ring indices of the pairs recorded since the last fit."""
+        return (self._rollout_start + torch.arange(self._rollout_size)) % max(len(self._hist), 1)
+
+    def rollout_data(self) -> tuple[torch.Tensor, torch.Tensor, torch.Tensor]:
+        """(history, target, held-out mask) of the valid pairs recorded since the last fit."""
+        idx = self.newest_rollout()
+        keep = self._train[idx] | self._held_mask[idx]
+        idx = idx[keep]
+        return self._hist[idx], self._target[idx], self._held_mask[idx]
+
+    @property
+    def replay_size(self) -> int:
+        return self._filled
+
     def fit(self) -> dict[str, float]:
-        """Train on everything recorded since the last call; return losses; clear the buffer."""
-        if self._size == 0:
+        """Train on the replay after one rollout; return losses and held-out metrics."""
+        if self._rollout_size == 0:
             return {}
-        valid = self._valid[: self._size]
-        train_idx = torch.nonzero(valid & ~self._held[: self._size]).squeeze(1)
-        held_idx = torch.nonzero(valid & self._held[: self._size]).squeeze(1)
+        if self._rollout_capacity == 0:
+            self._fix_capacity()
+        newest = self.newest_rollout()
+        train_idx = torch.nonzero(self._train[: self._filled]).squeeze(1)
+        held_idx = newest[self._held_mask[newest]]
         stats: dict[str, float] = {}
         self.estimator.train()
         losses = []
-        for _ in range(self.epochs):
-            order = train_idx[torch.randperm(len(train_idx))]
-            for start in range(0, len(order), self.batch_size):
-                idx = order[start : start + self.batch_size]
+        if len(train_idx):
+            for _ in range(self.updates_per_rollout):
+                pick = torch.randint(len(train_idx), (min(self.batch_size, len(train_idx)),), generator=self.generator)
+                idx = train_idx[pick]
                 loss = self._normalised_loss(self._hist[idx], self._target[idx]).sum()
                 self.optimizer.zero_grad(set_to_none=True)
                 loss.backward()
@@ -122,21 +188,21 @@ class EstimatorTrainer:
                 self.optimizer.step()
                 losses.append(loss.item())
                 self.num_updates += 1
-        self.num_samples += len(train_idx)
+        self.num_samples += int(self._train[newest].sum())
         self.estimator.eval()
         if losses:
             stats["train_loss"] = float(np.mean(losses))
         if len(held_idx):
             with torch.no_grad():
                 hist, target = self._hist[held_idx], self._target[held_idx]
-                per_output = self._normalised_loss(hist, target)
+                stats["heldout_loss"] = float(self._normalised_loss(hist, target).sum())
                 pred = self.estimator(hist) * self.estimator.target_scale
-            stats["heldout_loss"] = float(per_output.sum())
-            for i, name in enumerate(OUTPUT_NAMES):
-                stats[f"heldout_mse_{name}"] = float(per_output[i])
+            stats.update({f"heldout_{k}": v for k, v in regression_metrics(pred, target).items()})
             for i, name in enumerate(ESTIMATE_NAMES[:2]):
                 stats[f"heldout_mae_{name}"] = float((pred[:, i] - target[:, i]).abs().mean())
-        self._size = 0
+        self._rollout_start = self._pos
+        self._rollout_size = 0
+        self.last_stats = stats
         return stats
 
     def state(self) -> dict[str, Any]:
@@ -189,8 +255,9 @@ class EstimatorCallback(BaseCallback):
     def __init__(
         self,
         learning_rate: float = 1e-3,
-        epochs: int = 1,
-        batch_size: int = 4096,
+        updates_per_rollout: int = 32,
+        batch_size: int = 1024,
+        replay_rollouts: int = 4,
         heldout_every: int = 8,
         save_freq: int = 0,
         save_path: str | None = None,
@@ -200,8 +267,9 @@ class EstimatorCallback(BaseCallback):
         super().__init__(verbose)
         self.trainer_kwargs = dict(
             learning_rate=learning_rate,
-            epochs=epochs,
+            updates_per_rollout=updates_per_rollout,
             batch_size=batch_size,
+            replay_rollouts=replay_rollouts,
             heldout_every=heldout_every,
         )
         self.save_freq = int(save_freq)

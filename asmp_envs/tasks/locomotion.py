@@ -67,21 +67,24 @@ def quat_to_mat(q: np.ndarray) -> np.ndarray:
     ).reshape(-1, 3, 3)  # fmt: skip
 
 
-def combine_rewards(
-    scaled: dict[str, np.ndarray], weights: dict[str, float], combination: str, sigma: float
-) -> np.ndarray:
-    """Total reward from scaled terms (each weight x term x dt); a term's sign is its weight's.
+def combine_rewards(scaled: dict[str, np.ndarray], combination: str, sigma: float) -> np.ndarray:
+    """Total reward from scaled terms (each weight x term x dt).
 
-    ``positive_exp``: (sum of positive terms) * exp((sum of negative terms) / sigma);
+    ``positive_exp`` (walk-these-ways' ``only_positive_rewards_ji22_style``): every scaled term
+    goes to the positive or the negative group by the sign of its value (not of its weight),
+    total = (sum of the positive group) * exp((sum of the negative group) / sigma).
+    walk-these-ways decides the group per term by the sign of its sum over the batch; here it is
+    decided per robot, which is the same for every term whose sign does not vary (all of ours).
     ``sum``: the plain sum; ``clip``: the sum floored at zero.
     """
-    total = sum(scaled.values())
+    values = list(scaled.values())
+    total = sum(values)
     if combination == "sum":
         return total
     if combination == "clip":
         return np.maximum(total, 0.0)
-    pos = sum(v for name, v in scaled.items() if weights[name] > 0)
-    neg = sum(v for name, v in scaled.items() if weights[name] < 0)
+    pos = sum(np.maximum(v, 0.0) for v in values)
+    neg = sum(np.minimum(v, 0.0) for v in values)
     return pos * np.exp(neg / sigma)
 
 
@@ -348,7 +351,7 @@ class Go1TerrainTask:
 
     def combine_rewards(self, scaled: dict[str, np.ndarray]) -> np.ndarray:
         cfg = self.cfg
-        return combine_rewards(scaled, cfg.reward_scales, cfg.reward_combination, cfg.negative_reward_sigma)
+        return combine_rewards(scaled, cfg.reward_combination, cfg.negative_reward_sigma)
 
     # ------------------------------------------------------------- quantities
     def _kinematics(self, ids: np.ndarray | None = None) -> dict[str, np.ndarray]:
@@ -395,15 +398,16 @@ class Go1TerrainTask:
         _, kappa = self.desired_contact()
         q, qd = k["joint_pos"], k["joint_vel"]
         force = k["foot_force"]
-        foot_v2 = np.sum(k["foot_vel"][..., :2] ** 2, axis=-1)
+        foot_v2 = np.sum(k["foot_vel"] ** 2, axis=-1)
         collisions = (self.sensordata[:, self._collision_sensors] > 0).sum(axis=1)
         return {
             "tracking_lin_vel": np.exp(
                 -np.sum((k["lin_vel"][:, :2] - cmd[:, :2]) ** 2, axis=1) / cfg.tracking_sigma_lin
             ),
             "tracking_ang_vel": np.exp(-((k["ang_vel"][:, 2] - cmd[:, 2]) ** 2) / cfg.tracking_sigma_ang),
-            "feet_swing": np.mean((1 - kappa) * np.exp(-(force**2) / cfg.foot_force_sigma), axis=1),
-            "feet_stance": np.mean(kappa * np.exp(-foot_v2 / cfg.foot_vel_sigma), axis=1),
+            # walk-these-ways' tracking_contacts_shaped_force / _vel: penalties (<= 0), scale +4.
+            "feet_swing": -np.mean((1 - kappa) * (1 - np.exp(-(force**2) / cfg.foot_force_sigma)), axis=1),
+            "feet_stance": -np.mean(kappa * (1 - np.exp(-foot_v2 / cfg.foot_vel_sigma)), axis=1),
             "dof_pos_limits": np.sum(np.maximum(self.soft_lower - q, 0) + np.maximum(q - self.soft_upper, 0), axis=1),
             "torques": np.sum(self.actuator_force**2, axis=1),
             "dof_vel": np.sum(qd**2, axis=1),
