@@ -218,3 +218,60 @@ def test_batched_gymnasium_variant_autoreset_gives_final_policy_obs():
     np.testing.assert_allclose(info["final_obs"][:, 47:], info["estimate"][:, :5])  # ê of the last step
     np.testing.assert_allclose(obs[:, 47:], vec.estimation.estimate[:, :5])  # ê of the fresh histories
     assert not np.allclose(obs[:, 47:], info["final_obs"][:, 47:])
+
+
+def test_privileged_critic_observation_is_the_policy_part_then_the_true_state():
+    from asmp_envs.estimation.concurrent import PRIVILEGED_DIM
+
+    cfg = EstimationConfig("active", ("friction",), privileged_critic=True)
+    assert cfg.actor_obs_dim == 52 and cfg.obs_dim == 52 + PRIVILEGED_DIM == 68
+    env = EstimatorVecEnv(Go1SB3VecEnv(4, seed=0, episode_length_s=0.2, **SMALL), cfg, Estimator(30))
+    assert env.observation_space.shape == (68,)
+    obs = env.reset()
+    info = env.last_info
+    np.testing.assert_allclose(obs[:, 52:56], info["foot_friction"])
+    for _ in range(12):
+        obs, _, dones, infos = env.step(np.zeros((4, 12)))
+        info = env.last_info
+        if dones.any():
+            break
+        np.testing.assert_allclose(obs[:, 47:52], info["estimate"][:, :5])
+        np.testing.assert_allclose(obs[:, 52:56], info["foot_friction"])
+        np.testing.assert_allclose(obs[:, 56:60], info["foot_roughness"] / 0.02)
+        np.testing.assert_allclose(obs[:, 60:63], info["base_lin_vel"])
+        err = (info["estimation_target"][:, :5] - info["estimate"][:, :5]) / np.array([1, 0.02, 1, 1, 1])
+        np.testing.assert_allclose(obs[:, 63:68], err, rtol=1e-6, atol=1e-9)
+    assert dones.all()
+    # the terminal observation carries the ended episode's state, the new one the reset robots'
+    term = np.array([i["terminal_observation"] for i in infos])
+    np.testing.assert_allclose(term[:, 52:56], info["foot_friction"])
+    reset = env.venv.task.reset_info()
+    np.testing.assert_allclose(obs[:, 52:56], reset["foot_friction"])
+    np.testing.assert_allclose(obs[:, 60:63], reset["base_lin_vel"])
+    single = gym.make("ASMP-Go1-Passive-v0", privileged_critic=True, **SMALL)
+    o, _ = single.reset(seed=0)
+    assert o.shape == (68,)
+    o, *_ = single.step(np.zeros(12))
+    assert o.shape == (68,) and np.isfinite(o).all()
+
+
+def test_policy_history_observes_the_last_observations_through_an_autoreset():
+    cfg = EstimationConfig("nose", ("friction", "roughness"), history_length=5, policy_history=3)
+    assert cfg.obs_dim == 3 * 47
+    env = EstimatorVecEnv(Go1SB3VecEnv(3, seed=0, episode_length_s=0.1, **SMALL), cfg, Estimator(5))
+    first = env.reset()
+    np.testing.assert_allclose(first[:, :47], first[:, 94:141])  # the history is the first obs
+    raw = []
+    for _ in range(8):
+        obs, _, dones, infos = env.step(np.zeros((3, 12)))
+        if dones.any():
+            break
+        raw.append(obs[:, 94:141])
+        if len(raw) >= 2:
+            np.testing.assert_allclose(obs[:, 47:94], raw[-2])
+    assert dones.all()
+    term = np.array([i["terminal_observation"] for i in infos])
+    np.testing.assert_allclose(term[:, 47:94], raw[-1], rtol=1e-6)  # the ended episode's own history
+    np.testing.assert_allclose(obs[:, :47], obs[:, 94:141])  # the fresh history of the reset robots
+    with pytest.raises(ValueError, match="policy_history"):
+        EstimationConfig("passive", policy_history=31)

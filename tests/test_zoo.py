@@ -143,6 +143,34 @@ def test_evaluate_and_enjoy(active_run, tmp_path):
     assert video.stat().st_size > 1000
 
 
+def test_privileged_critic_is_one_yaml_switch_and_the_agent_runs_on_policy_observations(tmp_path):
+    from asmp_envs.policies import AsymmetricActorCriticPolicy
+    from zoo.agent import load_agent, predict
+
+    hook = "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 32, 'eval_num_envs': 4, 'privileged_critic': True}}]"
+    tiny = [a if not a.startswith("vec_env_wrapper") else hook for a in TINY]
+    run(["--algo", "ppo", "--env", "ASMP-Go1-Passive-v0", "-n", "2048", "-f", "logs", "--eval-freq", "-1",
+         "--save-freq", "1024", *tiny], tmp_path)  # fmt: skip
+    run_dir = next((tmp_path / "logs" / "ppo").glob("ASMP-Go1-Passive-v0_*"))
+    agent = load_agent(run_dir)
+    assert isinstance(agent.model.policy, AsymmetricActorCriticPolicy)
+    assert agent.model.observation_space.shape == (68,) and agent.estimation.privileged_critic
+    env = agent.make_env(4, seed=0, tile_rows=6, tile_cols=6)
+    obs = env.reset()
+    assert obs.shape == (4, 52)  # what the robot senses, normalised with the first 52 statistics
+    assert predict(agent, obs).shape == (4, 12)
+    env.close()
+    # resume: the critic comes back with the model, the estimator and the step count with it
+    ckpt = sorted(run_dir.glob("rl_model_*_steps.zip"), key=lambda p: int(p.stem.split("_")[2]))[-1]
+    run(["--algo", "ppo", "--env", "ASMP-Go1-Passive-v0", "-n", "1024", "-f", "logs2", "--eval-freq", "-1",
+         "-i", str(ckpt), *tiny], tmp_path)  # fmt: skip
+    resumed = load_agent(next((tmp_path / "logs2" / "ppo").glob("ASMP-Go1-Passive-v0_*")))
+    assert isinstance(resumed.model.policy, AsymmetricActorCriticPolicy)
+    assert resumed.model.num_timesteps >= int(ckpt.stem.split("_")[2]) + 1024
+    run([str(run_dir), "--num-envs", "4", "--seconds", "1", "--commands", "1.0", "--out", str(tmp_path / "ev")],
+        tmp_path, module="zoo.evaluate")  # fmt: skip
+
+
 def test_unknown_env_id_suggests_the_closest(tmp_path):
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     proc = subprocess.run(

@@ -6,6 +6,8 @@ A run folder holds ``<env>.zip`` (or ``best_model.zip`` / ``rl_model_<N>_steps.z
 
 from __future__ import annotations
 
+import copy
+import dataclasses
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -39,14 +41,23 @@ class Agent:
     task_kwargs: dict[str, Any] = field(default_factory=dict)
 
     def make_env(self, num_envs: int, seed: int, **overrides: Any) -> VecEnv:
-        """A batched env like the training one (frozen normalisation), with task overrides."""
+        """A batched env like the training one (frozen normalisation), with task overrides.
+
+        Its observation is the policy's alone: a privileged critic's part is left out (the
+        policy pads it and never reads it), so the agent is evaluated on what a robot senses.
+        """
         kwargs = {**self.task_kwargs, **overrides}
         env: VecEnv = Go1SB3VecEnv(num_envs=num_envs, seed=seed, info_keys=(), **kwargs)
+        obs_rms = self.obs_rms
         if self.estimation is not None:
-            env = EstimatorVecEnv(env, self.estimation, self.estimator)
-        if self.obs_rms is not None:
+            cfg = dataclasses.replace(self.estimation, privileged_critic=False)
+            env = EstimatorVecEnv(env, cfg, self.estimator)
+            if obs_rms is not None and obs_rms.mean.shape[0] > cfg.obs_dim:
+                obs_rms = copy.deepcopy(obs_rms)
+                obs_rms.mean, obs_rms.var = obs_rms.mean[: cfg.obs_dim], obs_rms.var[: cfg.obs_dim]
+        if obs_rms is not None:
             env = VecNormalize(env, training=False, norm_obs=True, norm_reward=False, clip_obs=self.clip_obs)
-            env.obs_rms = self.obs_rms
+            env.obs_rms = obs_rms
         return env
 
 
@@ -58,14 +69,19 @@ def _load_yaml(path: Path) -> dict[str, Any]:
 
 
 def hook_task_kwargs(config_path: Path) -> dict[str, Any]:
-    """The ``task_kwargs`` that a run's YAML gave ``zoo.hooks.batched_env``, if any."""
+    """The env kwargs that a run's YAML gave ``zoo.hooks.batched_env`` (``task_kwargs``, and
+    ``privileged_critic`` when set), if any."""
     if not config_path.is_file():
         return {}
     config = _load_yaml(config_path)
     wrappers = config.get("vec_env_wrapper") or []
     for item in wrappers if isinstance(wrappers, list) else [wrappers]:
         if isinstance(item, dict) and "zoo.hooks.batched_env" in item:
-            return dict((item["zoo.hooks.batched_env"] or {}).get("task_kwargs") or {})
+            options = item["zoo.hooks.batched_env"] or {}
+            kwargs = dict(options.get("task_kwargs") or {})
+            if options.get("privileged_critic"):
+                kwargs["privileged_critic"] = True
+            return kwargs
     return {}
 
 

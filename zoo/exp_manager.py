@@ -17,14 +17,23 @@ from asmp_envs.estimation.training import EstimatorCallback
 HOOK = "zoo.hooks.batched_env"
 
 
-def hook_num_envs(wrappers: Any) -> int | None:
-    """``num_envs`` of ``zoo.hooks.batched_env`` in a YAML ``vec_env_wrapper`` entry, or None."""
+ASYMMETRIC_POLICY = "asmp_envs.policies.AsymmetricActorCriticPolicy"
+
+
+def hook_options(wrappers: Any) -> dict[str, Any] | None:
+    """The options of ``zoo.hooks.batched_env`` in a YAML ``vec_env_wrapper`` entry, or None."""
     for item in wrappers if isinstance(wrappers, list) else [wrappers]:
         if item == HOOK:
-            return 1024
+            return {}
         if isinstance(item, dict) and HOOK in item:
-            return int((item[HOOK] or {}).get("num_envs", 1024))
+            return dict(item[HOOK] or {})
     return None
+
+
+def hook_num_envs(wrappers: Any) -> int | None:
+    """``num_envs`` of ``zoo.hooks.batched_env`` in a YAML ``vec_env_wrapper`` entry, or None."""
+    options = hook_options(wrappers)
+    return None if options is None else int(options.get("num_envs", 1024))
 
 
 class ASMPExperimentManager(ExperimentManager):
@@ -41,6 +50,12 @@ class ASMPExperimentManager(ExperimentManager):
 
     def _preprocess_hyperparams(self, hyperparams: dict[str, Any]):
         self.batched_num_envs = hook_num_envs(hyperparams.get("vec_env_wrapper"))
+        options = hook_options(hyperparams.get("vec_env_wrapper")) or {}
+        if options.get("privileged_critic") or self.env_kwargs.get("privileged_critic"):
+            # one switch: the privileged observation and the policy whose critic reads it
+            if hyperparams.get("policy", "MlpPolicy") != "MlpPolicy":
+                raise ValueError(f"privileged_critic needs policy MlpPolicy, got {hyperparams['policy']!r}")
+            hyperparams["policy"] = ASYMMETRIC_POLICY
         return super()._preprocess_hyperparams(hyperparams)
 
     def create_callbacks(self) -> None:

@@ -39,11 +39,14 @@ def batched_env(
     eval_num_envs: int = 16,
     info_keys: tuple[str, ...] = ("terrain_friction", "terrain_roughness"),
     task_kwargs: dict[str, Any] | None = None,
+    privileged_critic: bool = False,
 ) -> VecEnv:
     """Build the batched env for ``venv``'s env id and kwargs (``venv`` is closed).
 
     ``task_kwargs`` are training-time task settings from the YAML (for example lighter action
-    penalties); ``--env-kwargs`` on the command line still win over them.
+    penalties); ``--env-kwargs`` on the command line still win over them. ``privileged_critic``
+    appends the privileged state to the observation for the value network (the experiment
+    manager then trains ``asmp_envs.policies.AsymmetricActorCriticPolicy``).
     """
     if not isinstance(venv, DummyVecEnv):
         raise TypeError("zoo.hooks.batched_env expects rl-zoo3's DummyVecEnv (--vec-env dummy)")
@@ -51,6 +54,8 @@ def batched_env(
     registered = dict(gym.spec(spec.id).kwargs)
     given = {k: v for k, v in spec.kwargs.items() if k not in registered or registered[k] != v}
     kwargs = {**registered, **(task_kwargs or {}), **given}
+    if privileged_critic:
+        kwargs["privileged_critic"] = True
     kwargs.pop("render_mode", None)
     est_kwargs, task_kwargs = split_kwargs(kwargs)
     estimator_path = kwargs.get("estimator_path")

@@ -24,7 +24,7 @@ from dataclasses import dataclass
 import numpy as np
 
 from asmp_envs.estimation.estimator import ESTIMATE_NAMES, OUTPUT_NAMES, TARGET_SCALES, Estimator
-from asmp_envs.tasks.locomotion import combine_rewards
+from asmp_envs.tasks.locomotion import OBS_DIM, combine_rewards
 
 VARIANTS = ("nose", "passive", "active", "oracle")
 TARGETABLE = ("friction", "roughness")
@@ -39,6 +39,8 @@ class EstimationConfig:
     reward_scale: float = -0.3
     reward_form: str = "squared"
     reward_sigma: float = 1.0
+    privileged_critic: bool = False  # append PRIVILEGED_NAMES for the value network only
+    policy_history: int = 1  # how many of the last observations the policy sees (walk-these-ways: 30)
 
     def __post_init__(self) -> None:
         if self.variant not in VARIANTS:
@@ -53,6 +55,11 @@ class EstimationConfig:
             raise ValueError(f"reward_form must be one of {REWARD_FORMS}, got {self.reward_form!r}")
         if self.reward_form == "exp" and not self.reward_sigma > 0:
             raise ValueError(f"reward_sigma must be > 0, got {self.reward_sigma}")
+        if not 1 <= self.policy_history <= self.history_length:
+            raise ValueError(
+                f"policy_history must be in [1, history_length={self.history_length}], got {self.policy_history}"
+            )
+        object.__setattr__(self, "privileged_critic", bool(self.privileged_critic))
 
     @classmethod
     def from_kwargs(cls, kwargs: dict) -> EstimationConfig:
@@ -66,6 +73,43 @@ class EstimationConfig:
     @property
     def rewarded(self) -> bool:
         return self.variant == "active"
+
+    @property
+    def actor_obs_dim(self) -> int:
+        """What the policy sees: ``policy_history`` observations, plus ê where it observes it."""
+        return self.policy_history * OBS_DIM + (len(ESTIMATE_NAMES) if self.observes_estimate else 0)
+
+    @property
+    def obs_dim(self) -> int:
+        """The env's observation: the policy's part, then the critic's privileged part."""
+        return self.actor_obs_dim + (PRIVILEGED_DIM if self.privileged_critic else 0)
+
+
+# What the privileged critic sees besides the policy's observation (asymmetric actor-critic, as in
+# walk-these-ways and legged_gym): the true μ and roughness under each foot, the true trunk-frame
+# velocity and the estimator's error e − ê on its five outputs.
+PRIVILEGED_NAMES = (
+    *(f"foot_friction_{leg}" for leg in ("FR", "FL", "RR", "RL")),
+    *(f"foot_roughness_{leg}" for leg in ("FR", "FL", "RR", "RL")),
+    "lin_vel_x", "lin_vel_y", "lin_vel_z",
+    *(f"estimate_error_{name}" for name in ESTIMATE_NAMES),
+)  # fmt: skip
+PRIVILEGED_DIM = len(PRIVILEGED_NAMES)
+
+
+def privileged_features(info: dict[str, np.ndarray], estimate: np.ndarray, target: np.ndarray) -> np.ndarray:
+    """(N, PRIVILEGED_DIM) in ``PRIVILEGED_NAMES`` order; roughness in target-scale units."""
+    k = len(ESTIMATE_NAMES)
+    scale = np.array([TARGET_SCALES[n] for n in ESTIMATE_NAMES])
+    return np.concatenate(
+        [
+            info["foot_friction"],
+            info["foot_roughness"] / TARGET_SCALES["roughness"],
+            info["base_lin_vel"],
+            (target[:, :k] - estimate[:, :k]) / scale,
+        ],
+        axis=1,
+    )
 
 
 def targets_from_info(info: dict[str, np.ndarray]) -> np.ndarray:
@@ -114,6 +158,12 @@ class ConcurrentEstimation:
         self.history[ids] = obs[:, None, :]
         self.estimate[ids] = self.estimator.predict(self.history[ids])
 
+    def reset_obs(self, obs: np.ndarray, info: dict[str, np.ndarray]) -> np.ndarray:
+        """The env's observation of every robot right after a reset (``info`` from the reset)."""
+        truth = targets_from_info(info)
+        privileged = privileged_features(info, self.estimate, truth) if self.cfg.privileged_critic else None
+        return self.policy_obs(obs, truth=truth, privileged=privileged)
+
     def push(self, obs: np.ndarray) -> np.ndarray:
         """Append one observation per robot; return and store the estimates (N, 7)."""
         self.history[:, :-1] = self.history[:, 1:]
@@ -141,24 +191,50 @@ class ConcurrentEstimation:
         if recorder is not None:
             recorder.record(self.history, target, info["diverged"])
         truth, terminal = target, None
+        privileged = privileged_features(info, est, target) if self.cfg.privileged_critic else None
         if len(ended):
-            terminal = self.policy_obs(final[ended], est[ended], target[ended])
+            end_priv = privileged[ended] if privileged is not None else None
+            terminal = self.policy_obs(
+                final[ended], est[ended], target[ended], end_priv, history=self.history[ended].copy()
+            )
             self.reset(ended, obs[ended])
-            if self.cfg.variant == "oracle":  # the reset robots' parameters, not the ended episodes'
+            if self.cfg.variant == "oracle" or privileged is not None:  # the reset robots' own parameters
+                reset_info = task.reset_info(ended)
                 truth = target.copy()
-                truth[ended] = targets_from_info(task.reset_info(ended))
-        return self.policy_obs(obs, truth=truth), total, terminal, ended
+                truth[ended] = targets_from_info(reset_info)
+                if privileged is not None:
+                    privileged = privileged.copy()
+                    privileged[ended] = privileged_features(reset_info, self.estimate[ended], truth[ended])
+        return self.policy_obs(obs, truth=truth, privileged=privileged), total, terminal, ended
 
-    def policy_obs(self, obs: np.ndarray, estimate: np.ndarray | None = None, truth: np.ndarray | None = None):
-        """The policy's observation: ``obs`` plus ê (or, for ``oracle``, the true ``truth``)."""
-        if not self.cfg.observes_estimate:
-            return obs
-        est = self.estimate if estimate is None else estimate
-        if self.cfg.variant == "oracle":
-            if truth is None:
-                raise ValueError("the oracle variant needs the true parameters")
-            est = truth
-        return np.concatenate([obs, est[:, : len(ESTIMATE_NAMES)]], axis=1)
+    def policy_obs(
+        self,
+        obs: np.ndarray,
+        estimate: np.ndarray | None = None,
+        truth: np.ndarray | None = None,
+        privileged: np.ndarray | None = None,
+        history: np.ndarray | None = None,
+    ) -> np.ndarray:
+        """The env's observation for the rows of ``obs``: the policy's part (the last
+        ``policy_history`` observations, ê or for ``oracle`` the true ``truth``), then, with a
+        privileged critic, ``privileged``. ``history`` defaults to the stored one (all robots)."""
+        cfg = self.cfg
+        parts = [obs]
+        if cfg.policy_history > 1:
+            hist = self.history if history is None else history
+            parts = [hist[:, -cfg.policy_history :].reshape(len(hist), -1).astype(np.float64)]
+        if cfg.observes_estimate:
+            est = self.estimate if estimate is None else estimate
+            if cfg.variant == "oracle":
+                if truth is None:
+                    raise ValueError("the oracle variant needs the true parameters")
+                est = truth
+            parts.append(est[:, : len(ESTIMATE_NAMES)])
+        if cfg.privileged_critic:
+            if privileged is None:
+                raise ValueError("a privileged critic needs the privileged features")
+            parts.append(privileged)
+        return np.concatenate(parts, axis=1) if len(parts) > 1 else parts[0]
 
     def score(
         self, info: dict[str, np.ndarray], task_cfg, dt: float

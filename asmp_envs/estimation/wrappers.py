@@ -18,9 +18,8 @@ from stable_baselines3.common.vec_env import VecEnvWrapper
 
 from asmp_envs.envs.go1_env import Go1Env, first_of_batch
 from asmp_envs.envs.vector import Go1SB3VecEnv, Go1VectorEnv
-from asmp_envs.estimation.concurrent import ConcurrentEstimation, EstimationConfig, targets_from_info
-from asmp_envs.estimation.estimator import ESTIMATE_NAMES, Estimator, estimator_from_checkpoint
-from asmp_envs.tasks.locomotion import OBS_DIM
+from asmp_envs.estimation.concurrent import ConcurrentEstimation, EstimationConfig
+from asmp_envs.estimation.estimator import Estimator, estimator_from_checkpoint
 
 ESTIMATION_KWARGS = (
     "variant",
@@ -29,12 +28,14 @@ ESTIMATION_KWARGS = (
     "reward_scale",
     "reward_form",
     "reward_sigma",
+    "privileged_critic",
+    "policy_history",
 )
 
 
 def policy_observation_space(cfg: EstimationConfig) -> spaces.Box:
-    dim = OBS_DIM + (len(ESTIMATE_NAMES) if cfg.observes_estimate else 0)
-    return spaces.Box(-np.inf, np.inf, shape=(dim,), dtype=np.float64)
+    """The env's observation space: the policy's part, then the privileged critic's (if any)."""
+    return spaces.Box(-np.inf, np.inf, shape=(cfg.obs_dim,), dtype=np.float64)
 
 
 def make_estimator(cfg: EstimationConfig, estimator_path: str | None, seed: int = 0) -> Estimator:
@@ -76,7 +77,7 @@ class EstimatorVecEnv(VecEnvWrapper):
     def reset(self) -> np.ndarray:
         obs = self.venv.reset()
         self.estimation.reset(np.arange(self.num_envs), obs)
-        return self.estimation.policy_obs(obs, truth=targets_from_info(self.venv.last_info))
+        return self.estimation.reset_obs(obs, self.venv.last_info)
 
     def step_wait(self):
         obs, reward, dones, infos = self.venv.step_wait()
@@ -111,7 +112,7 @@ class EstimatorVectorEnv(VectorWrapper):
         mask = (options or {}).get("reset_mask")
         ids = np.arange(self.num_envs) if mask is None else np.flatnonzero(mask)
         self.estimation.reset(ids, obs[ids])
-        return self.estimation.policy_obs(obs, truth=targets_from_info(info)), info
+        return self.estimation.reset_obs(obs, info), info
 
     def step(self, actions):
         obs, reward, terminated, truncated, info = self.env.step(actions)
@@ -150,14 +151,19 @@ class EstimatorWrapper(gym.Wrapper, gym.utils.RecordConstructorArgs):
         reward_scale: float = -0.3,
         reward_form: str = "squared",
         reward_sigma: float = 1.0,
+        privileged_critic: bool = False,
+        policy_history: int = 1,
     ) -> None:
         gym.utils.RecordConstructorArgs.__init__(
             self, variant=variant, targets=list(targets), estimator_path=estimator_path,
             history_length=history_length, reward_scale=reward_scale, reward_form=reward_form,
-            reward_sigma=reward_sigma,
+            reward_sigma=reward_sigma, privileged_critic=privileged_critic, policy_history=policy_history,
         )  # fmt: skip
         gym.Wrapper.__init__(self, env)
-        self.cfg = EstimationConfig(variant, tuple(targets), history_length, reward_scale, reward_form, reward_sigma)
+        self.cfg = EstimationConfig(
+            variant, tuple(targets), history_length, reward_scale, reward_form, reward_sigma,
+            privileged_critic, policy_history,
+        )  # fmt: skip
         self.estimation = ConcurrentEstimation(1, self.cfg, make_estimator(self.cfg, estimator_path))
         self.observation_space = policy_observation_space(self.cfg)
 
@@ -170,8 +176,8 @@ class EstimatorWrapper(gym.Wrapper, gym.utils.RecordConstructorArgs):
         self.estimation.reset(np.array([0]), obs[None])
         info = dict(info)
         info["estimate"] = self.estimation.estimate[0].copy()
-        truth = targets_from_info({k: np.asarray(v)[None] for k, v in info.items()})
-        return self.estimation.policy_obs(obs[None], truth=truth)[0], info
+        batched = {k: np.asarray(v)[None] for k, v in info.items()}
+        return self.estimation.reset_obs(obs[None], batched)[0], info
 
     def step(self, action):
         obs, reward, terminated, truncated, info = self.env.step(action)
