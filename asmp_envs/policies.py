@@ -35,7 +35,11 @@ class AsymmetricMlpExtractor(nn.Module):
     """SB3's ``MlpExtractor`` with the actor's input cut to the first ``actor_obs_dim`` features."""
 
     def __init__(
-        self, feature_dim: int, net_arch: list[int] | dict[str, list[int]], activation_fn: type[nn.Module], actor_obs_dim: int
+        self,
+        feature_dim: int,
+        net_arch: list[int] | dict[str, list[int]],
+        activation_fn: type[nn.Module],
+        actor_obs_dim: int,
     ) -> None:
         super().__init__()
         if not 0 < actor_obs_dim < feature_dim:
@@ -59,11 +63,15 @@ class AsymmetricMlpExtractor(nn.Module):
 class AsymmetricActorCriticPolicy(ActorCriticPolicy):
     """``MlpPolicy`` whose critic also sees the last ``privileged_dim`` observation entries."""
 
-    def __init__(self, observation_space, action_space, lr_schedule, *args: Any, privileged_dim: int = 16, **kwargs: Any):
+    def __init__(
+        self, observation_space, action_space, lr_schedule, *args: Any, privileged_dim: int = 16, **kwargs: Any
+    ):
         self.privileged_dim = int(privileged_dim)
         self.actor_obs_dim = int(observation_space.shape[0]) - self.privileged_dim
         if kwargs.get("share_features_extractor") is False:
-            raise ValueError("AsymmetricActorCriticPolicy splits the flattened observation: keep share_features_extractor")
+            raise ValueError(
+                "AsymmetricActorCriticPolicy splits the flattened observation: keep share_features_extractor"
+            )
         super().__init__(observation_space, action_space, lr_schedule, *args, **kwargs)
 
     def _get_constructor_parameters(self) -> dict[str, Any]:
@@ -72,7 +80,9 @@ class AsymmetricActorCriticPolicy(ActorCriticPolicy):
         return data
 
     def _build_mlp_extractor(self) -> None:
-        self.mlp_extractor = AsymmetricMlpExtractor(self.features_dim, self.net_arch, self.activation_fn, self.actor_obs_dim)
+        self.mlp_extractor = AsymmetricMlpExtractor(
+            self.features_dim, self.net_arch, self.activation_fn, self.actor_obs_dim
+        )
 
     def pad_observation(self, observation: np.ndarray) -> np.ndarray:
         """A policy-only observation (..., actor_obs_dim) padded to the env's width with zeros."""
@@ -84,4 +94,3 @@ class AsymmetricActorCriticPolicy(ActorCriticPolicy):
 
     def predict(self, observation, state=None, episode_start=None, deterministic: bool = False):
         return super().predict(self.pad_observation(observation), state, episode_start, deterministic)
-

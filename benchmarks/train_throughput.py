@@ -150,7 +150,10 @@ def main() -> None:
     }
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=2) + "\n")
-    print(f"batched {b:,.0f} env steps/s (one-epoch estimator {b_epoch:,.0f}), DummyVecEnv {d:,.0f} env steps/s: {b / d:.1f}x; wrote {args.out}")
+    print(
+        f"batched {b:,.0f} env steps/s (one-epoch estimator {b_epoch:,.0f}), "
+        f"DummyVecEnv {d:,.0f} env steps/s: {b / d:.1f}x; wrote {args.out}"
+    )
 
 
 if __name__ == "__main__":

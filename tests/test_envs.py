@@ -157,7 +157,9 @@ def test_gait_terms_are_penalties_that_land_in_the_negative_group():
 
 def test_combination_groups_terms_by_the_sign_of_their_value():
     scaled = {"a": np.array([0.02, -0.01]), "b": np.array([-0.004, 0.03])}
-    np.testing.assert_allclose(combine_rewards(scaled, "positive_exp", 0.02), [0.02 * np.exp(-0.2), 0.03 * np.exp(-0.5)])
+    np.testing.assert_allclose(
+        combine_rewards(scaled, "positive_exp", 0.02), [0.02 * np.exp(-0.2), 0.03 * np.exp(-0.5)]
+    )
     np.testing.assert_allclose(combine_rewards(scaled, "sum", 0.02), [0.016, 0.02])
     np.testing.assert_allclose(combine_rewards({"a": np.array([-0.1])}, "clip", 0.02), [0.0])
 

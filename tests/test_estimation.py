@@ -90,7 +90,13 @@ def test_briefly_trained_estimator_beats_a_constant_on_heldout_friction():
     cfg = EstimationConfig("passive", ("friction", "roughness"), history_length=10)
     env = EstimatorVecEnv(Go1SB3VecEnv(n, seed=0, episode_length_s=30.0, **SMALL), cfg, Estimator(10))
     trainer = EstimatorTrainer(
-        env.estimator, n, learning_rate=2e-3, updates_per_rollout=200, batch_size=512, replay_rollouts=2, heldout_every=4
+        env.estimator,
+        n,
+        learning_rate=2e-3,
+        updates_per_rollout=200,
+        batch_size=512,
+        replay_rollouts=2,
+        heldout_every=4,
     )
     env.recorder = trainer
     frictions = np.where(np.arange(n) % 2 == 0, 0.25, 2.0)
@@ -110,7 +116,9 @@ def test_briefly_trained_estimator_beats_a_constant_on_heldout_friction():
 
 def test_trainer_replays_the_last_rollouts_and_scores_only_the_newest_heldout_robots():
     n, h = 8, 3
-    trainer = EstimatorTrainer(Estimator(h), n, updates_per_rollout=4, batch_size=16, replay_rollouts=2, heldout_every=4)
+    trainer = EstimatorTrainer(
+        Estimator(h), n, updates_per_rollout=4, batch_size=16, replay_rollouts=2, heldout_every=4
+    )
     rng = np.random.default_rng(0)
 
     def rollout(value: float, steps: int = 5) -> None:

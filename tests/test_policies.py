@@ -10,7 +10,6 @@ from stable_baselines3.common.env_util import make_vec_env
 from asmp_envs.policies import AsymmetricActorCriticPolicy
 
 
-
 def make_model(tmp_path=None):
     import gymnasium as gym
 

@@ -147,7 +147,9 @@ def test_privileged_critic_is_one_yaml_switch_and_the_agent_runs_on_policy_obser
     from asmp_envs.policies import AsymmetricActorCriticPolicy
     from zoo.agent import load_agent, predict
 
-    hook = "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 32, 'eval_num_envs': 4, 'privileged_critic': True}}]"
+    hook = (
+        "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 32, 'eval_num_envs': 4, 'privileged_critic': True}}]"
+    )
     tiny = [a if not a.startswith("vec_env_wrapper") else hook for a in TINY]
     run(["--algo", "ppo", "--env", "ASMP-Go1-Passive-v0", "-n", "2048", "-f", "logs", "--eval-freq", "-1",
          "--save-freq", "1024", *tiny], tmp_path)  # fmt: skip
@@ -169,6 +171,27 @@ def test_privileged_critic_is_one_yaml_switch_and_the_agent_runs_on_policy_obser
     assert resumed.model.num_timesteps >= int(ckpt.stem.split("_")[2]) + 1024
     run([str(run_dir), "--num-envs", "4", "--seconds", "1", "--commands", "1.0", "--out", str(tmp_path / "ev")],
         tmp_path, module="zoo.evaluate")  # fmt: skip
+
+
+def test_evaluate_estimation_cli_writes_results_ratios_and_figures(active_run, tmp_path):
+    out = tmp_path / "est"
+    args = [str(active_run), str(active_run), "--labels", "a", "b", "--reference", "a", "--frictions", "0.5", "2",
+            "--roughness", "0", "--robots", "3", "--seconds", "1.2", "--no-tiled", "--refit-max-epochs", "2",
+            "--refit-stride", "1", "--out", str(out)]  # fmt: skip
+    run(args, tmp_path, module="zoo.evaluate_estimation")
+    summary = json.loads((out / "summary.json").read_text())
+    assert summary["table"]["b"]["on_policy_grid_friction_loss_ratio"] == pytest.approx(1.0)
+    result = json.loads((out / "a.json").read_text())
+    assert result["on_policy"]["grid"]["robots"] == 6 and result["refit"]["epochs"] >= 1
+    assert (out / "error_histograms.png").is_file() and (out / "friction_estimate_vs_mu.png").is_file()
+    proc = run(args, tmp_path, module="zoo.evaluate_estimation")  # kept results are reused
+    assert proc.stdout.count("reusing") == 2
+    env = {**os.environ, "PYTHONPATH": str(ROOT)}
+    bad = subprocess.run(
+        [sys.executable, "-m", "zoo.evaluate_estimation", str(active_run), "--frictions", "0.5", "12"],
+        cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300,
+    )  # fmt: skip
+    assert bad.returncode != 0 and "(0, 10.0]" in bad.stderr
 
 
 def test_unknown_env_id_suggests_the_closest(tmp_path):

@@ -16,8 +16,8 @@ import numpy as np
 from tqdm import tqdm
 
 from asmp_envs.envs.rendering import CAMERAS, SceneRenderer
+from asmp_envs.envs.vector import batched_base
 from zoo.agent import load_agent, predict
-from zoo.evaluate import base_env
 
 
 def main(argv: list[str] | None = None) -> Path:
@@ -33,7 +33,7 @@ def main(argv: list[str] | None = None) -> Path:
     args = p.parse_args(argv)
     agent = load_agent(args.run_dir, args.model)
     env = agent.make_env(1, args.seed, command=tuple(args.command), episode_length_s=args.seconds + 1)
-    base = base_env(env)
+    base = batched_base(env)
     base.set_options([{"spawn_xy": [-(base.task.world.extent[0] - 3.0), 0.0], "spawn_yaw": 0.0}])
     renderer = SceneRenderer(base.task, args.camera, tuple(args.size))
     out = args.out or args.run_dir / "videos" / f"{agent.env_id}_{agent.model_path.stem}.mp4"

@@ -18,30 +18,15 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
-from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
+from stable_baselines3.common.vec_env import VecEnv
 from tqdm import tqdm
 
-from asmp_envs.envs.vector import Go1SB3VecEnv
+from asmp_envs.envs.vector import batched_base, spawn_line
 from asmp_envs.estimation.estimator import OUTPUT_NAMES
 from asmp_envs.estimation.odometry import integrate_odometry
 
 FRICTION_BINS = np.array([0.25, 0.75, 1.25, 1.75, 2.25, 2.75, 3.0001])
 ROUGHNESS_BINS = np.array([0.0, 0.005, 0.015, 0.025, 0.035, 0.0451])
-
-
-def base_env(env: VecEnv) -> Go1SB3VecEnv:
-    while isinstance(env, VecEnvWrapper):
-        env = env.venv
-    if not isinstance(env, Go1SB3VecEnv):
-        raise TypeError(f"expected a Go1SB3VecEnv under the wrappers, got {type(env).__name__}")
-    return env
-
-
-def spawn_line(n: int, world_extent: tuple[float, float], margin: float = 3.0) -> list[dict[str, Any]]:
-    """Robots on a line at x = -(extent - margin), spread in y, facing +x."""
-    ex, ey = world_extent
-    ys = np.linspace(-(ey - margin), ey - margin, n) if n > 1 else np.zeros(1)
-    return [{"spawn_xy": [-(ex - margin), float(y)], "spawn_yaw": 0.0} for y in ys]
 
 
 def evaluate_tracking(
@@ -52,7 +37,7 @@ def evaluate_tracking(
     The env must be built with a fixed ``command`` and ``episode_length_s >= seconds``. Metrics
     count each robot until its episode ends (a fall ends it).
     """
-    base = base_env(env)
+    base = batched_base(env)
     task = base.task
     n = base.num_envs
     base.set_options(spawn_line(n, task.world.extent))

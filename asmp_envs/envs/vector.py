@@ -15,7 +15,7 @@ import numpy as np
 from gymnasium.utils import seeding
 from gymnasium.vector import AutoresetMode, VectorEnv
 from gymnasium.vector.utils import batch_space
-from stable_baselines3.common.vec_env.base_vec_env import VecEnv
+from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvWrapper
 
 from asmp_envs.envs.go1_env import action_space, observation_space
 from asmp_envs.envs.rendering import SceneRenderer
@@ -193,3 +193,19 @@ class Go1SB3VecEnv(VecEnv):
 
     def env_is_wrapped(self, wrapper_class: type[gym.Wrapper], indices=None) -> list[bool]:
         return [False] * len(self._get_indices(indices))
+
+
+def batched_base(env: VecEnv) -> Go1SB3VecEnv:
+    """The ``Go1SB3VecEnv`` under any SB3 wrappers (VecNormalize, the estimator, a monitor)."""
+    while isinstance(env, VecEnvWrapper):
+        env = env.venv
+    if not isinstance(env, Go1SB3VecEnv):
+        raise TypeError(f"expected a Go1SB3VecEnv under the wrappers, got {type(env).__name__}")
+    return env
+
+
+def spawn_line(n: int, world_extent: tuple[float, float], margin: float = 3.0) -> list[dict[str, Any]]:
+    """Reset options for ``n`` robots on a line at x = -(extent - margin), spread in y, facing +x."""
+    ex, ey = world_extent
+    ys = np.linspace(-(ey - margin), ey - margin, n) if n > 1 else np.zeros(1)
+    return [{"spawn_xy": [-(ex - margin), float(y)], "spawn_yaw": 0.0} for y in ys]

@@ -32,6 +32,9 @@ DEFAULT_REWARD_SCALES: dict[str, float] = {
     "action_smoothness": -0.1,
 }
 REWARD_COMBINATIONS = ("positive_exp", "sum", "clip")
+# What the env can make: tile friction in (0, FRICTION_MAX], roughness in [0, ROUGHNESS_MAX] m.
+FRICTION_MAX = 10.0
+ROUGHNESS_MAX = 0.2
 
 
 def _pair(name: str, value: Any, lo: float = -math.inf, hi: float = math.inf) -> tuple:
@@ -91,15 +94,15 @@ class TaskConfig:
     nthread: int = 2
 
     def __post_init__(self) -> None:
-        self.friction_range = _pair("friction_range", self.friction_range, 0.0, 10.0)
+        self.friction_range = _pair("friction_range", self.friction_range, 0.0, FRICTION_MAX)
         if self.friction_range[0] <= 0:
             raise ValueError(f"friction_range must be > 0, got {self.friction_range}")
         if self.friction_source not in ("uniform", "type"):
             raise ValueError(f"friction_source must be 'uniform' or 'type', got {self.friction_source!r}")
         if self.roughness_levels is not None:
             self.roughness_levels = tuple(float(x) for x in self.roughness_levels)
-            if any(not (0 <= x <= 0.2) for x in self.roughness_levels):
-                raise ValueError(f"roughness_levels must lie in [0, 0.2] m, got {self.roughness_levels}")
+            if any(not (0 <= x <= ROUGHNESS_MAX) for x in self.roughness_levels):
+                raise ValueError(f"roughness_levels must lie in [0, {ROUGHNESS_MAX}] m, got {self.roughness_levels}")
         if self.tile_layout is not None:
             for name in (n for row in self.tile_layout for n in row):
                 if name not in TERRAIN_TYPES:

@@ -1,0 +1,92 @@
+"""The estimation evaluation: exact history reconstruction, the measures, bad input."""
+
+import numpy as np
+import pytest
+import torch
+
+from asmp_envs.envs.vector import Go1SB3VecEnv
+from asmp_envs.estimation.concurrent import EstimationConfig
+from asmp_envs.estimation.estimator import Estimator
+from asmp_envs.estimation.evaluation import (
+    EvaluationGrid,
+    _Histories,
+    _spearman,
+    compare,
+    evaluate_agent,
+    rollout,
+)
+from asmp_envs.estimation.wrappers import EstimatorVecEnv
+
+
+class StandingAgent:
+    """The agent interface the evaluation needs, with a zero-action policy."""
+
+    def __init__(self, variant: str = "passive") -> None:
+        self.estimation = EstimationConfig(variant, ("friction", "roughness"), history_length=5)
+        torch.manual_seed(0)
+        self.estimator = Estimator(5, (32, 16))
+
+        class Model:
+            @staticmethod
+            def predict(obs, deterministic=True):
+                return np.zeros((len(obs), 12)), None
+
+        self.model = Model()
+
+    def make_env(self, num_envs, seed, **overrides):
+        env = Go1SB3VecEnv(num_envs, seed=seed, info_keys=(), **overrides)
+        return EstimatorVecEnv(env, self.estimation, self.estimator)
+
+
+GRID = EvaluationGrid(frictions=(0.5, 2.0), roughness=(0.0, 0.02), robots=5, seconds=0.4, tiled=True)
+
+
+def test_histories_rebuilt_from_stored_observations_are_the_concurrent_ones():
+    agent = StandingAgent()
+    r = rollout(agent, GRID, 0.02, show_progress=False)
+    assert r.obs.shape == (20, 10, 47) and r.valid[:4].sum() == 0 and r.valid[4:].all()
+    np.testing.assert_allclose(r.robot_mu, np.repeat([0.5, 2.0], 5))
+    np.testing.assert_allclose(r.target[4:, :, 0], np.broadcast_to(r.robot_mu, (16, 10)))  # constant μ
+    d = _Histories([r], 5, np.arange(10), stride=1)
+    assert len(d) == 16 * 10
+    hist, target = d.batch(torch.arange(len(d)))
+    idx = d.index.numpy()
+    with torch.no_grad():
+        pred = (agent.estimator(hist) * agent.estimator.target_scale).numpy()
+    np.testing.assert_allclose(pred, r.estimate[idx[:, 1], idx[:, 2]], rtol=1e-4, atol=1e-5)
+    np.testing.assert_array_equal(target.numpy(), r.target[idx[:, 1], idx[:, 2]])
+
+
+def test_evaluate_agent_reports_both_measures_and_compare_gives_ratios():
+    res = evaluate_agent(StandingAgent(), GRID, {"max_epochs": 2, "stride": 1}, show_progress=False)
+    for measure in ("on_policy", "refit"):
+        for subset in ("grid", "tiled"):
+            part = res[measure][subset]
+            assert part["friction_loss"] >= 0 and "r2_friction" in part and part["samples"] > 0
+        assert [x["mu"] for x in res[measure]["grid"]["friction_by_mu"]] == [0.5, 2.0]
+    g = res["on_policy"]["grid"]
+    assert g["torque_penalty"] < 0 and g["foot_slip_speed"] >= 0 and g["robots"] == 20
+    assert set(g["by_roughness"]) == {"0", "0.02"}
+    other = dict(res, variant="active")
+    other["on_policy"] = {k: dict(v) for k, v in res["on_policy"].items()}
+    other["on_policy"]["grid"]["friction_loss"] = res["on_policy"]["grid"]["friction_loss"] / 2
+    table = compare({"passive": res, "active": other}, "passive")["table"]
+    assert table["passive"]["on_policy_grid_friction_loss_ratio"] == 1.0
+    assert table["active"]["on_policy_grid_friction_loss_ratio"] == pytest.approx(0.5)
+    with pytest.raises(ValueError, match="reference"):
+        compare({"passive": res}, "nope")
+
+
+def test_a_friction_or_roughness_the_env_cannot_make_is_refused_with_the_range():
+    with pytest.raises(ValueError, match=r"\(0, 10.0\]"):
+        EvaluationGrid(frictions=(0.5, 12.0))
+    with pytest.raises(ValueError, match=r"\(0, 10.0\]"):
+        EvaluationGrid(frictions=(0.0,))
+    with pytest.raises(ValueError, match=r"\[0, 0.2\] m"):
+        EvaluationGrid(roughness=(-0.01,))
+
+
+def test_spearman_handles_ties_and_order():
+    assert _spearman(np.array([1.0, 2, 3, 4]), np.array([10.0, 20, 30, 40])) == pytest.approx(1.0)
+    assert _spearman(np.array([1.0, 2, 3, 4]), np.array([4.0, 3, 2, 1])) == pytest.approx(-1.0)
+    assert _spearman(np.array([1.0, 1, 2, 2]), np.array([0.5, 0.5, 3, 3])) == pytest.approx(1.0)
