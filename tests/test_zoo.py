@@ -135,6 +135,7 @@ def test_evaluate_and_enjoy(active_run, tmp_path):
     cmd = result["commands"][0]
     for key in ("mean_speed_error", "survival", "mean_return", "mean_abs_torque", "friction_error_by_bin", "odometry"):
         assert key in cmd
+    assert {"r2_friction", "nmse_roughness", "r2_lin_vel_x", "r2_displacement_x"} <= set(cmd["estimator_metrics"])
     assert (tmp_path / "tracking.png").is_file() and (tmp_path / "estimator_error.png").is_file()
     video = tmp_path / "v.mp4"
     run(

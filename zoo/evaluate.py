@@ -18,12 +18,14 @@ from pathlib import Path
 from typing import Any
 
 import numpy as np
+import torch
 from stable_baselines3.common.vec_env import VecEnv
 from tqdm import tqdm
 
 from asmp_envs.envs.vector import batched_base, spawn_line
 from asmp_envs.estimation.estimator import OUTPUT_NAMES
 from asmp_envs.estimation.odometry import integrate_odometry
+from asmp_envs.estimation.training import find_estimator_env, has_estimator_env, regression_metrics
 
 FRICTION_BINS = np.array([0.25, 0.75, 1.25, 1.75, 2.25, 2.75, 3.0001])
 ROUGHNESS_BINS = np.array([0.0, 0.005, 0.015, 0.025, 0.035, 0.0451])
@@ -35,7 +37,8 @@ def evaluate_tracking(
     """Run ``policy(obs) -> actions`` for one episode of every robot of ``env``.
 
     The env must be built with a fixed ``command`` and ``episode_length_s >= seconds``. Metrics
-    count each robot until its episode ends (a fall ends it).
+    count each robot until its episode ends (a fall ends it); estimates are scored once the
+    estimator's history holds observations of the episode only (after ``history_length`` steps).
     """
     base = batched_base(env)
     task = base.task
@@ -54,6 +57,9 @@ def evaluate_tracking(
     odo_est, odo_true, odo_yaw = [], [], []
     has_estimate = False
     prev_yaw = task.prev_yaw.copy()  # the displacement of a step is in the previous step's yaw frame
+    est_env = find_estimator_env(env) if has_estimator_env(env) else None
+    history = est_env.cfg.history_length if est_env is not None else 1
+    scored_est, scored_tgt = [], []
     iterator = tqdm(range(steps), desc="evaluate", leave=False, disable=not show_progress)
     for t in iterator:
         actions = policy(obs)
@@ -68,9 +74,15 @@ def evaluate_tracking(
         sums["yaw_error"][a] += np.abs(info["base_ang_vel"][a, 2] - cmd[a, 2])
         sums["torque"][a] += np.abs(task.actuator_force[a]).mean(axis=1)
         counts[a] += 1
-        if "estimate" in info:
+        if "estimate" in info and t < odo_steps:  # heading from the IMU, translation from the estimator
+            odo_est.append(info["estimate"][:, 5:7] * a[:, None])
+            odo_true.append(info["estimation_target"][:, 5:7] * a[:, None])
+            odo_yaw.append(prev_yaw)
+        if "estimate" in info and t + 1 >= history:
             has_estimate = True
             est, tgt = info["estimate"], info["estimation_target"]
+            scored_est.append(est[a])
+            scored_tgt.append(tgt[a])
             err_mu = np.abs(est[:, 0] - tgt[:, 0])
             err_r = np.abs(est[:, 1] - tgt[:, 1])
             bmu = np.clip(np.digitize(tgt[:, 0], FRICTION_BINS) - 1, 0, len(fr_err) - 1)
@@ -78,10 +90,6 @@ def evaluate_tracking(
             for i in np.flatnonzero(a):
                 fr_err[bmu[i]].append(err_mu[i])
                 ro_err[br[i]].append(err_r[i])
-            if t < odo_steps:  # heading from the IMU, translation from the estimator
-                odo_est.append(est[:, 5:7] * a[:, None])
-                odo_true.append(tgt[:, 5:7] * a[:, None])
-                odo_yaw.append(prev_yaw)
         prev_yaw = info["base_yaw"].copy()
         fell |= info["fell"] & a
         alive &= ~dones
@@ -99,6 +107,8 @@ def evaluate_tracking(
         "mean_abs_torque": float(np.mean(sums["torque"] / counts)),
     }
     if has_estimate:
+        pred, target = np.concatenate(scored_est), np.concatenate(scored_tgt)
+        out["estimator_metrics"] = regression_metrics(torch.as_tensor(pred), torch.as_tensor(target))
         out["friction_error_by_bin"] = _bins(FRICTION_BINS, fr_err)
         out["roughness_error_by_bin"] = _bins(ROUGHNESS_BINS, ro_err)
         yaws = np.array(odo_yaw)

@@ -216,6 +216,14 @@ class EstimatorTrainer:
         self.num_samples = int(ckpt.get("extra", {}).get("num_samples", 0))
 
 
+def has_estimator_env(env: VecEnv) -> bool:
+    while isinstance(env, VecEnvWrapper):
+        if isinstance(env, EstimatorVecEnv):
+            return True
+        env = env.venv
+    return False
+
+
 def find_estimator_env(env: VecEnv) -> EstimatorVecEnv:
     while not isinstance(env, EstimatorVecEnv):
         if not isinstance(env, VecEnvWrapper):
