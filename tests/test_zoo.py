@@ -108,6 +108,25 @@ def test_continue_training_restores_steps_estimator_and_optimizer(active_run, tm
     assert float(adam_new) > float(adam_old)
 
 
+def test_resume_skips_a_checkpoint_left_half_written_by_a_kill(active_run, tmp_path):
+    import shutil
+
+    from asmp_envs.estimation.training import latest_checkpoint
+
+    run_dir = tmp_path / "ASMP-Go1-Active-v0_1"
+    shutil.copytree(active_run, run_dir)
+    good = latest_checkpoint(run_dir)
+    steps = int(good.stem.split("_")[2])
+    # killed while writing the next checkpoint: a truncated zip, no estimator, no statistics
+    data = good.read_bytes()
+    (run_dir / f"rl_model_{steps + 1024}_steps.zip").write_bytes(data[: len(data) // 2])
+    assert latest_checkpoint(run_dir) == good
+    # killed between the model and the estimator: a whole zip without its estimator
+    (run_dir / f"rl_model_{steps + 2048}_steps.zip").write_bytes(data)
+    (run_dir / f"rl_model_vecnormalize_{steps + 2048}_steps.pkl").write_bytes(b"")
+    assert latest_checkpoint(run_dir) == good
+
+
 def test_resume_flag_continues_from_the_last_checkpoint(active_run, tmp_path):
     proc = run(
         ["--resume", str(active_run), "-n", "512", "-f", str(tmp_path / "logs"), "--eval-freq", "-1", *TINY], tmp_path

@@ -13,6 +13,7 @@ from __future__ import annotations
 import glob
 import os
 import re
+import zipfile
 from pathlib import Path
 from typing import Any
 
@@ -339,9 +340,39 @@ class EstimatorCallback(BaseCallback):
         )
 
 
+def checkpoint_complete(zip_path: str | Path) -> bool:
+    """Whether a checkpoint can be resumed from: a readable model zip, its normalisation
+    statistics and, in a run that trains an estimator, its estimator (a run killed while it
+    wrote them has only some)."""
+    zip_path = Path(zip_path)
+    m = re.match(r"rl_model_(\d+)_steps\.zip$", zip_path.name)
+    if m is None or not zipfile.is_zipfile(zip_path):
+        return False
+    try:
+        with zipfile.ZipFile(zip_path) as z:
+            if z.testzip() is not None:
+                return False
+    except (zipfile.BadZipFile, OSError):
+        return False
+    steps = m.group(1)
+    run_dir = zip_path.parent
+    if any(run_dir.glob("rl_model_vecnormalize_*_steps.pkl")):
+        if not (run_dir / f"rl_model_vecnormalize_{steps}_steps.pkl").is_file():
+            return False
+    if any(run_dir.glob("estimator_*_steps.pt")):
+        est = run_dir / f"estimator_{steps}_steps.pt"
+        try:
+            load_checkpoint(est)
+        except Exception:  # missing or half-written
+            return False
+    return True
+
+
 def latest_checkpoint(run_dir: str | Path) -> Path | None:
-    """The newest ``rl_model_<N>_steps.zip`` of a run folder, or None."""
+    """The newest complete ``rl_model_<N>_steps.zip`` of a run folder (see
+    ``checkpoint_complete``), or None."""
     zips = glob.glob(os.path.join(run_dir, "rl_model_*_steps.zip"))
-    if not zips:
-        return None
-    return Path(max(zips, key=lambda p: int(re.search(r"_(\d+)_steps", p).group(1))))
+    for path in sorted(zips, key=lambda p: int(re.search(r"_(\d+)_steps", p).group(1)), reverse=True):
+        if checkpoint_complete(path):
+            return Path(path)
+    return None
