@@ -50,8 +50,9 @@ class EvaluationGrid:
     roughness: tuple[float, ...] = (0.0, 0.02, 0.04)
     robots: int = 32  # per (μ, roughness) cell
     seconds: float = 20.0
-    command_vx: float = 1.0
+    command_vx: float | None = 1.0  # None: the env's sampled commands (the training distribution)
     tiled: bool = True  # also a tiled world like the training one (random μ and roughness per tile)
+    tiled_robots: int | None = None  # robots on the tiled world (None: as many as on each grid world)
     seed: int = 123_456
     world_seed: int = 1000  # never the training world (0)
 
@@ -100,12 +101,10 @@ def rollout(agent, grid: EvaluationGrid, roughness: float | None, show_progress:
     from asmp_envs.envs.vector import batched_base, spawn_line
 
     mus = np.repeat(np.asarray(grid.frictions), grid.robots)
-    n = len(mus)
-    overrides: dict[str, Any] = {
-        "command": (grid.command_vx, 0.0, 0.0),
-        "episode_length_s": grid.seconds,
-        "world_seed": grid.world_seed,
-    }
+    n = len(mus) if roughness is not None or grid.tiled_robots is None else grid.tiled_robots
+    overrides: dict[str, Any] = {"episode_length_s": grid.seconds, "world_seed": grid.world_seed}
+    if grid.command_vx is not None:
+        overrides["command"] = (grid.command_vx, 0.0, 0.0)
     if roughness is not None:
         rows = cols = 16
         overrides.update(tile_rows=rows, tile_cols=cols, tile_roughness=[[roughness] * cols for _ in range(rows)])
@@ -114,7 +113,8 @@ def rollout(agent, grid: EvaluationGrid, roughness: float | None, show_progress:
     base = batched_base(env)
     est_env = find_estimator_env(env)
     task = base.task
-    options = spawn_line(n, task.world.extent)
+    # a fixed command walks every robot along +x from a line; sampled ones start anywhere
+    options = spawn_line(n, task.world.extent) if grid.command_vx is not None else [{} for _ in range(n)]
     if roughness is not None:
         for opt, mu in zip(options, mus, strict=True):
             opt["tile_friction"] = float(mu)
