@@ -20,6 +20,7 @@ RUNS = {  # label in estimation/summary.json -> time-to-walk file
     "active": SETUP / "active_base_ttw.json",
     "passive_critic": SETUP / "passive_critic_ttw.json",
     "active_critic": SETUP / "active_critic_ttw.json",
+    "passive_history": SETUP / "passive_history_ttw.json",
 }
 
 
