@@ -2,8 +2,9 @@
 
     python benchmarks/time_to_walk.py                    # cap 60 min, check every 1M steps
     python benchmarks/time_to_walk.py --max-minutes 5 --check-every 200000 --out /tmp/ttw.json
+    python benchmarks/time_to_walk.py --env ASMP-Go1-Active-v0 --total-steps 10000000   # walk, then on to 10M
 
-Trains ``ASMP-Go1-Passive-v0`` with ``python -m zoo.train``'s defaults (hyperparams/ppo.yml) and,
+Trains ``ASMP-Go1-Passive-v0`` (or ``--env``) with ``python -m zoo.train``'s defaults (hyperparams/ppo.yml) and,
 every ``--check-every`` steps, runs 64 held-out robots (held-out world and seeds, μ in
 [0.5, 3.0], command vx = 1.0 m/s, 20 s episodes). "Walks" means a mean forward-speed error
 under 0.2 m/s and no fall. Writes benchmarks/results/time_to_walk.json and time_to_walk.png;
@@ -145,7 +146,10 @@ def main() -> None:
     p.add_argument("--save-freq", type=int, default=2_000_000)
     p.add_argument("--env", default=ENV_ID)
     p.add_argument(
-        "--total-steps", type=int, default=None, help="train on after walking until this many steps (one run, both measures)"
+        "--total-steps",
+        type=int,
+        default=None,
+        help="train on after walking until this many steps (one run, both measures)",
     )
     args, extra = p.parse_known_args()
     check = WalkCheck(args.check_every, args.max_minutes, args.out, total_steps=args.total_steps)
