@@ -117,14 +117,7 @@ class EstimatorTrainer:
         size = self._rollout_size
         if self._hist is None or size + n > len(self._hist):
             capacity = max(size + n, 2 * (len(self._hist) if self._hist is not None else 0))
-            hist = torch.zeros((capacity, *history.shape[1:]), dtype=torch.float32)
-            tgt = torch.zeros((capacity, len(OUTPUT_NAMES)), dtype=torch.float32)
-            train = torch.zeros(capacity, dtype=torch.bool)
-            held = torch.zeros(capacity, dtype=torch.bool)
-            if self._hist is not None:
-                hist[:size], tgt[:size] = self._hist[:size], self._target[:size]
-                train[:size], held[:size] = self._train[:size], self._held_mask[:size]
-            self._hist, self._target, self._train, self._held_mask = hist, tgt, train, held
+            self._allocate(capacity, history.shape[1:], keep=size)
         sl = slice(size, size + n)
         self._hist[sl] = torch.from_numpy(history)
         self._target[sl] = torch.from_numpy(target.astype(np.float32))
@@ -137,15 +130,21 @@ class EstimatorTrainer:
         """After the first rollout: a ring of ``replay_rollouts`` rollouts of its size."""
         r = self._rollout_size
         capacity = r * self.replay_rollouts
-        hist = torch.zeros((capacity, *self._hist.shape[1:]), dtype=torch.float32)
-        tgt = torch.zeros((capacity, len(OUTPUT_NAMES)), dtype=torch.float32)
-        train = torch.zeros(capacity, dtype=torch.bool)
-        held = torch.zeros(capacity, dtype=torch.bool)
-        hist[:r], tgt[:r], train[:r], held[:r] = self._hist[:r], self._target[:r], self._train[:r], self._held_mask[:r]
-        self._hist, self._target, self._train, self._held_mask = hist, tgt, train, held
+        self._allocate(capacity, self._hist.shape[1:], keep=r)
         self._rollout_capacity = r
         self._pos = r % capacity
         self._filled = r
+
+    def _allocate(self, capacity: int, shape: tuple[int, ...], keep: int) -> None:
+        """New buffers of ``capacity`` pairs holding the first ``keep`` pairs of the old ones."""
+        hist = torch.zeros((capacity, *shape), dtype=torch.float32)
+        tgt = torch.zeros((capacity, len(OUTPUT_NAMES)), dtype=torch.float32)
+        train = torch.zeros(capacity, dtype=torch.bool)
+        held = torch.zeros(capacity, dtype=torch.bool)
+        if self._hist is not None and keep:
+            hist[:keep], tgt[:keep] = self._hist[:keep], self._target[:keep]
+            train[:keep], held[:keep] = self._train[:keep], self._held_mask[:keep]
+        self._hist, self._target, self._train, self._held_mask = hist, tgt, train, held
 
     def _normalised_loss(self, hist: torch.Tensor, target: torch.Tensor) -> torch.Tensor:
         pred = self.estimator(hist)
