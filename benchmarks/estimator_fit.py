@@ -58,7 +58,7 @@ def fit(data: dict, h: int, hidden: tuple[int, ...], updates: int, every: int, b
 
 
 def main() -> None:
-    from zoo.agent import load_agent
+    from asmp_envs.agents import load_agent
 
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("run_dir", type=Path)

@@ -3,12 +3,14 @@
     python benchmarks/time_to_walk.py                    # cap 60 min, check every 1M steps
     python benchmarks/time_to_walk.py --max-minutes 5 --check-every 200000 --out /tmp/ttw.json
     python benchmarks/time_to_walk.py --env ASMP-Go1-Active-v0 --total-steps 10000000   # walk, then on to 10M
+    python benchmarks/time_to_walk.py ... --resume logs/time_to_walk/ppo/ASMP-Go1-Passive-v0_1  # go on, same --out
 
 Trains ``ASMP-Go1-Passive-v0`` (or ``--env``) with ``python -m zoo.train``'s defaults (hyperparams/ppo.yml) and,
 every ``--check-every`` steps, runs 64 held-out robots (held-out world and seeds, μ in
 [0.5, 3.0], command vx = 1.0 m/s, 20 s episodes). "Walks" means a mean forward-speed error
 under 0.2 m/s and no fall. Writes benchmarks/results/time_to_walk.json and time_to_walk.png;
-the check's own time is excluded from the training wall-clock. Not part of CI.
+the check's own time is excluded from the training wall-clock. A resumed run keeps the checks of
+``--out`` up to its checkpoint and counts the wall-clock on from there. Not part of CI.
 """
 
 from __future__ import annotations
@@ -51,6 +53,14 @@ class WalkCheck(BaseCallback):
 
     def _on_training_start(self) -> None:
         self.t0 = time.time()
+        self.next_check = (self.num_timesteps // self.check_every + 1) * self.check_every
+        if self.num_timesteps > 0 and self.out.is_file():  # resumed (--resume): keep the checks made up to here
+            rows = json.loads(self.out.read_text()).get("checks", [])
+            self.rows = [r for r in rows if r["timesteps"] <= self.num_timesteps]
+            if self.rows:  # the wall-clock goes on from the checkpoint's check
+                self.t0 -= self.rows[-1]["train_wall_s"]
+            walked = [r for r in self.rows if r["mean_speed_error"] < 0.2 and r["falls"] == 0]
+            self.passed_at = dict(walked[0]) if walked else None
 
     def _on_step(self) -> bool:
         return not self.stop

@@ -29,6 +29,14 @@ def run(args: list[str], cwd: Path, module: str | None = "zoo.train") -> subproc
     return proc
 
 
+def run_refused(args: list[str], cwd: Path) -> str:
+    """``python -m zoo.train args`` that must exit non-zero; its output."""
+    env = {**os.environ, "MUJOCO_GL": "egl", "PYTHONPATH": str(ROOT)}
+    proc = subprocess.run([sys.executable, "-m", "zoo.train", *args], cwd=cwd, env=env, capture_output=True, text=True)
+    assert proc.returncode != 0, proc.stdout[-3000:]
+    return proc.stdout + proc.stderr
+
+
 def train(tmp: Path, env_id: str, steps: int = 2048, extra: list[str] = ()) -> Path:
     run(["--algo", "ppo", "--env", env_id, "-n", str(steps), "-f", "logs", "--eval-freq", "-1", *TINY, *extra], tmp)
     runs = sorted((tmp / "logs" / "ppo").glob(f"{env_id}_*"), key=lambda p: int(p.name.rsplit("_", 1)[1]))
@@ -64,7 +72,7 @@ def test_active_run_folder(active_run):
 
 PROBE = """
 import sys, numpy as np, torch
-from zoo.agent import load_agent, predict
+from asmp_envs.agents import load_agent, predict
 agent = load_agent(sys.argv[1])
 rng = np.random.default_rng(0)
 hist = rng.normal(size=(8, agent.estimator.history_length, 47)).astype(np.float32)
@@ -81,7 +89,7 @@ def test_reload_in_a_fresh_process_gives_the_same_actions_and_estimates(active_r
         outs.append(np.load(out))
     np.testing.assert_array_equal(outs[0]["actions"], outs[1]["actions"])
     np.testing.assert_array_equal(outs[0]["estimates"], outs[1]["estimates"])
-    from zoo.agent import load_agent, predict
+    from asmp_envs.agents import load_agent, predict
 
     agent = load_agent(active_run)
     rng = np.random.default_rng(0)
@@ -134,6 +142,47 @@ def test_resume_flag_continues_from_the_last_checkpoint(active_run, tmp_path):
     assert "Resuming from" in proc.stdout
 
 
+def test_continuing_another_variants_run_is_refused_without_the_warm_start_flag(active_run, tmp_path):
+    ckpt = sorted(active_run.glob("rl_model_*_steps.zip"))[-1]
+    base = ["--algo", "ppo", "--env", "ASMP-Go1-Passive-v0", "-n", "512", "-f", "logs", "--eval-freq", "-1", *TINY]
+    out = run_refused([*base, "-i", str(ckpt)], tmp_path)
+    assert "ASMP-Go1-Active-v0" in out and "ASMP-Go1-Passive-v0" in out and "--warm-start" in out
+    out = run_refused(["--resume", str(active_run), "--env", "ASMP-Go1-Passive-v0", *base[4:]], tmp_path)
+    assert "refused" in out
+    assert not (tmp_path / "logs").exists() or not any((tmp_path / "logs").rglob("*.zip"))
+
+
+def test_warm_start_takes_policy_normalisation_and_estimator_of_another_variant(active_run, tmp_path):
+    import pickle
+
+    from stable_baselines3 import PPO
+
+    # learning rates 0: whatever the new run ends with, it started with
+    callback = "callback:[{'asmp_envs.estimation.training.EstimatorCallback': {'learning_rate': 0.0}}]"
+    frozen = ["learning_rate:0.0", callback]
+    new_run = train(tmp_path, "ASMP-Go1-Passive-v0", steps=512, extra=["--warm-start", str(active_run), *frozen])
+    report = json.loads((new_run / "warm_start.json").read_text())
+    assert report["source_env_id"] == "ASMP-Go1-Active-v0" and len(report["taken"]) == 3
+    src, new = PPO.load(active_run / "ASMP-Go1-Active-v0.zip"), PPO.load(new_run / "ASMP-Go1-Passive-v0.zip")
+    for (k, a), b in zip(src.policy.state_dict().items(), new.policy.state_dict().values(), strict=True):
+        torch.testing.assert_close(a, b, rtol=0, atol=0, msg=k)
+    assert new.num_timesteps < src.num_timesteps  # a new run: its own step count
+    src_est = torch.load(active_run / "estimator.pt", weights_only=False)
+    new_est = torch.load(new_run / "estimator.pt", weights_only=False)
+    assert new_est["metadata"]["variant"] == "passive"
+    for k, v in src_est["state_dict"].items():
+        torch.testing.assert_close(v, new_est["state_dict"][k], rtol=0, atol=0, msg=k)
+    with open(active_run / "ASMP-Go1-Active-v0" / "vecnormalize.pkl", "rb") as f:
+        src_norm = pickle.load(f)
+    with open(new_run / "ASMP-Go1-Passive-v0" / "vecnormalize.pkl", "rb") as f:
+        new_norm = pickle.load(f)
+    assert new_norm.obs_rms.count > src_norm.obs_rms.count  # went on from the source's statistics
+    # a variant whose policy sees something else is refused, naming the shapes
+    base = ["--algo", "ppo", "--env", "ASMP-Go1-NoSE-v0", "-n", "512", "-f", "logs", "--eval-freq", "-1", *TINY]
+    out = run_refused([*base, "--warm-start", str(active_run)], tmp_path)
+    assert "--warm-start" in out and "ASMP-Go1-Active-v0" in out
+
+
 def test_rl_zoo3_train_runs_our_id_with_the_estimator(tmp_path):
     conf = str(ROOT / "hyperparams" / "ppo.yml")
     args = ["--algo", "ppo", "--env", "ASMP-Go1-Active-v0", "--gym-packages", "asmp_envs", "-conf", conf,
@@ -164,8 +213,8 @@ def test_evaluate_and_enjoy(active_run, tmp_path):
 
 
 def test_privileged_critic_is_one_yaml_switch_and_the_agent_runs_on_policy_observations(tmp_path):
+    from asmp_envs.agents import load_agent, predict
     from asmp_envs.policies import AsymmetricActorCriticPolicy
-    from zoo.agent import load_agent, predict
 
     hook = (
         "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 32, 'eval_num_envs': 4, 'privileged_critic': True}}]"

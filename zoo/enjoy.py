@@ -15,9 +15,9 @@ import imageio.v2 as imageio
 import numpy as np
 from tqdm import tqdm
 
+from asmp_envs.agents import load_agent, predict
 from asmp_envs.envs.rendering import CAMERAS, SceneRenderer
 from asmp_envs.envs.vector import batched_base
-from zoo.agent import load_agent, predict
 
 
 def main(argv: list[str] | None = None) -> Path:

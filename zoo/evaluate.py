@@ -171,7 +171,7 @@ def plot(results: dict[str, Any], out_dir: Path) -> list[Path]:
 
 
 def main(argv: list[str] | None = None) -> None:
-    from zoo.agent import load_agent, predict
+    from asmp_envs.agents import load_agent, predict
 
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("run_dir", type=Path)

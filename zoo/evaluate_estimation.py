@@ -31,7 +31,7 @@ def _fmt(x) -> str:
 
 
 def main(argv: list[str] | None = None) -> dict:
-    from zoo.agent import load_agent
+    from asmp_envs.agents import load_agent
 
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("runs", type=Path, nargs="+")

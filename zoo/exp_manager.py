@@ -3,16 +3,21 @@
 from __future__ import annotations
 
 import functools
+import json
 import os
+import pickle
 import re
+from pathlib import Path
 from typing import Any
 
 from rl_zoo3.exp_manager import ExperimentManager
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.callbacks import CheckpointCallback
-from stable_baselines3.common.vec_env import VecEnv, VecNormalize
+from stable_baselines3.common.vec_env import VecEnv, VecNormalize, unwrap_vec_normalize
 
-from asmp_envs.estimation.training import EstimatorCallback
+from asmp_envs.agents import load_agent, normalization_path
+from asmp_envs.estimation.estimator import check_compatible
+from asmp_envs.estimation.training import EstimatorCallback, find_estimator_env, has_estimator_env
 
 HOOK = "zoo.hooks.batched_env"
 
@@ -42,11 +47,22 @@ class ASMPExperimentManager(ExperimentManager):
     * ``--save-freq`` / ``--eval-freq`` are divided by the batched robot count, not ``n_envs``;
     * checkpoints also save ``VecNormalize`` statistics and the estimator;
     * ``-i`` continues the step count (rl-zoo3 restarts it at 0), restores the estimator and its
-      optimiser, and the checkpoint's own normalisation statistics.
+      optimiser, and the checkpoint's own normalisation statistics;
+    * ``warm_start`` (``zoo.train --warm-start RUN``) starts a new run from another run's weights.
     """
 
     batched_num_envs: int | None = None
     extra_callbacks: list = []  # appended to every run's callbacks (the benchmarks use it)
+    warm_start: str | None = None  # a run folder whose policy, normalisation and estimator start this run
+
+    def setup_experiment(self):
+        result = super().setup_experiment()
+        if result is not None and self.warm_start is not None:
+            report = warm_start(result[0], self.warm_start)
+            Path(self.save_path).mkdir(parents=True, exist_ok=True)
+            (Path(self.save_path) / "warm_start.json").write_text(json.dumps(report, indent=2) + "\n")
+            print("Warm start: " + report["summary"])
+        return result
 
     def _preprocess_hyperparams(self, hyperparams: dict[str, Any]):
         self.batched_num_envs = hook_num_envs(hyperparams.get("vec_env_wrapper"))
@@ -93,3 +109,65 @@ class ASMPExperimentManager(ExperimentManager):
         if self.continue_training:
             model.learn = functools.partial(model.learn, reset_num_timesteps=False)
         super().learn(model)
+
+
+def warm_start(model: BaseAlgorithm, run_dir: str | Path) -> dict[str, Any]:
+    """Copy a trained run's policy and value weights, observation and return normalisation and
+    estimator weights into a freshly built model and its env; report what was taken.
+
+    Not taken, on purpose: the step count, the learning-rate schedule and the optimisers' state
+    (the new run starts at step 0 with its own settings). Refused with a message when the two
+    runs' observations, actions, networks or estimators do not match.
+    """
+    source = load_agent(run_dir)
+    src_space, dst_space = source.model.observation_space, model.observation_space
+    if src_space.shape != dst_space.shape or source.model.action_space.shape != model.action_space.shape:
+        raise SystemExit(
+            f"--warm-start: {run_dir} ({source.env_id}) sees observations {src_space.shape} and acts "
+            f"{source.model.action_space.shape}; this run needs {dst_space.shape} and {model.action_space.shape} "
+            "(a privileged critic, a policy history or a variant without the estimate change the observation)"
+        )
+    if type(source.model.policy) is not type(model.policy):
+        raise SystemExit(
+            f"--warm-start: {run_dir} has a {type(source.model.policy).__name__}, this run a "
+            f"{type(model.policy).__name__} (the privileged-critic switch must agree)"
+        )
+    try:
+        model.policy.load_state_dict(source.model.policy.state_dict())
+    except RuntimeError as e:
+        raise SystemExit(f"--warm-start: the networks of {run_dir} and of this run differ: {e}") from e
+    taken = [f"policy and value weights ({len(model.policy.state_dict())} tensors)"]
+    norm = unwrap_vec_normalize(model.get_env())
+    vn_path = normalization_path(Path(run_dir), source.model_path)
+    if norm is not None:
+        if not vn_path.is_file():
+            raise SystemExit(f"--warm-start: this run normalises observations but {run_dir} has no {vn_path.name}")
+        with open(vn_path, "rb") as f:
+            saved = pickle.load(f)
+        norm.obs_rms, norm.ret_rms = saved.obs_rms, saved.ret_rms
+        taken.append(f"observation and return normalisation ({saved.obs_rms.count:.0f} samples, {vn_path.name})")
+    est_env = find_estimator_env(model.get_env()) if has_estimator_env(model.get_env()) else None
+    if est_env is not None and source.estimator is not None:
+        # variant and reward targets may differ (that is the point); what shapes the estimator must not
+        variant, targets = source.estimation.variant, source.estimation.targets
+        check_compatible(source.estimator.metadata(variant, targets), est_env.estimator.metadata(variant, targets))
+        try:
+            est_env.estimator.load_state_dict(source.estimator.state_dict())
+        except RuntimeError as e:
+            raise SystemExit(f"--warm-start: the estimators of {run_dir} and of this run differ: {e}") from e
+        taken.append(f"estimator weights ({source.estimation.variant} estimator)")
+    elif est_env is not None:
+        taken.append("no estimator (the source run has none; this run's starts fresh)")
+    summary = (
+        f"from {run_dir} ({source.env_id}, {source.model_path.name}, {source.model.num_timesteps:,} steps): took "
+        + "; ".join(taken)
+        + ". Fresh: step count 0, learning-rate schedule, PPO and estimator optimiser state."
+    )
+    return {
+        "source_run": str(run_dir),
+        "source_env_id": source.env_id,
+        "source_model": str(source.model_path),
+        "source_timesteps": int(source.model.num_timesteps),
+        "taken": taken,
+        "summary": summary,
+    }

@@ -4,10 +4,16 @@
     python -m zoo.train --algo ppo --env ASMP-Go1-Passive-v0 -n 2000000 --seed 1 -tb runs/
     python -m zoo.train --algo ppo --env ASMP-Go1-Active-v0 -i logs/ppo/ASMP-Go1-Active-v0_1/rl_model_1000000_steps.zip
     python -m zoo.train --resume logs/ppo/ASMP-Go1-Active-v0_1    # continue from the last checkpoint
+    python -m zoo.train --env ASMP-Go1-Active-v0 --warm-start logs/ppo/ASMP-Go1-Passive-v0_1  # from Passive
 
 Every rl-zoo3 flag works (``-f``, ``-P``, ``--env-kwargs``, ``-params``, ``-optimize``,
 ``--storage``...). The run folder is rl-zoo3's: ``logs/<algo>/<env>_<N>/`` with the model,
 ``estimator.pt``, ``<env>/vecnormalize.pkl`` and ``<env>/config.yml``.
+
+``-i`` / ``--resume`` continue a run of the same env id; continuing another variant's run is
+refused. ``--warm-start RUN`` is the deliberate way: a new run (step 0, its own schedule) that
+starts from RUN's final model (else its newest complete checkpoint), normalisation and
+estimator, and writes what it took to ``warm_start.json`` in the new run folder.
 """
 
 from __future__ import annotations
@@ -15,8 +21,10 @@ from __future__ import annotations
 import sys
 from pathlib import Path
 
+import gymnasium as gym
 import rl_zoo3.train
 
+import asmp_envs  # noqa: F401  (registers the ids)
 from asmp_envs.estimation.training import latest_checkpoint
 from zoo.exp_manager import ASMPExperimentManager
 
@@ -38,6 +46,12 @@ def _value(argv: list[str], *flags: str) -> str | None:
     return None
 
 
+def run_env_id(run_dir: Path) -> str | None:
+    """The env id of an rl-zoo3 run folder ``<env>_<N>``, or None if the name is not one."""
+    name = run_dir.name.rsplit("_", 1)[0]
+    return name if name in gym.registry else None
+
+
 def build_argv(argv: list[str]) -> list[str]:
     """rl-zoo3 arguments with our defaults filled in (explicit flags always win)."""
     argv = list(argv)
@@ -54,11 +68,30 @@ def build_argv(argv: list[str]) -> list[str]:
         if not _has(argv, "--algo"):
             argv += ["--algo", run_dir.parent.name]
         print(f"Resuming from {ckpt}")
+    ASMPExperimentManager.warm_start = None
+    if _has(argv, "--warm-start"):
+        source = _value(argv, "--warm-start")
+        if source is None or _has(argv, "-i", "--trained-agent"):
+            raise SystemExit("--warm-start takes one run folder and does not combine with -i / --resume")
+        if not Path(source).is_dir():
+            raise SystemExit(f"--warm-start: run folder {source} does not exist")
+        i = next(i for i, a in enumerate(argv) if a == "--warm-start" or a.startswith("--warm-start="))
+        del argv[i : i + (1 if "=" in argv[i] else 2)]
+        ASMPExperimentManager.warm_start = source
     algo = _value(argv, "--algo") or "ppo"
     if not _has(argv, "--algo"):
         argv += ["--algo", algo]
     if not _has(argv, "--env"):
         argv += ["--env", DEFAULT_ENV]
+    trained = _value(argv, "-i", "--trained-agent")
+    if trained is not None:
+        source_env = run_env_id(Path(trained).parent)
+        env = _value(argv, "--env")
+        if source_env is not None and source_env != env:
+            raise SystemExit(
+                f"{trained} is a run of {source_env}; this run trains {env}. Continuing another variant's run "
+                f"is refused: pass --warm-start {Path(trained).parent} to start a new {env} run from its weights"
+            )
     if not _has(argv, "--gym-packages"):
         argv += ["--gym-packages", "asmp_envs"]
     if not _has(argv, "-conf", "--conf-file"):

@@ -2,6 +2,7 @@
 
 A run folder holds ``<env>.zip`` (or ``best_model.zip`` / ``rl_model_<N>_steps.zip``),
 ``<env>/vecnormalize.pkl``, ``<env>/args.yml`` (with the env kwargs) and ``estimator.pt``.
+Needs Stable-Baselines3 but not the training zoo, so that vision and planning can load agents.
 """
 
 from __future__ import annotations
@@ -16,7 +17,6 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 import yaml
-from rl_zoo3.utils import ALGOS
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
@@ -85,12 +85,38 @@ def hook_task_kwargs(config_path: Path) -> dict[str, Any]:
     return {}
 
 
+def algorithm_class(algo: str) -> type[BaseAlgorithm]:
+    """The SB3 / sb3-contrib class that rl-zoo3 names ``algo`` (its run folders' parent)."""
+    import stable_baselines3 as sb3
+
+    classes = {"a2c": sb3.A2C, "ddpg": sb3.DDPG, "dqn": sb3.DQN, "ppo": sb3.PPO, "sac": sb3.SAC, "td3": sb3.TD3}
+    contrib = {"ars": "ARS", "crossq": "CrossQ", "qrdqn": "QRDQN", "ppo_lstm": "RecurrentPPO", "tqc": "TQC"}
+    contrib["trpo"] = "TRPO"
+    if algo in classes:
+        return classes[algo]
+    if algo in contrib:
+        try:
+            import sb3_contrib
+        except ImportError as e:
+            raise ImportError(f"loading a {algo} agent needs sb3-contrib: pip install sb3-contrib") from e
+        return getattr(sb3_contrib, contrib[algo])
+    raise ValueError(f"unknown algorithm {algo!r}; known: {sorted(classes) + sorted(contrib)}")
+
+
 def find_model(run_dir: Path, env_id: str, which: str = "final") -> Path:
     candidates = {"final": run_dir / f"{env_id}.zip", "best": run_dir / "best_model.zip"}
     path = candidates.get(which, run_dir / which)
     if not path.is_file():
         raise FileNotFoundError(f"no model {path.name} in {run_dir}")
     return path
+
+
+def normalization_path(run_dir: Path, model_path: Path) -> Path:
+    """The ``VecNormalize`` statistics saved with a model: a checkpoint's own, else the run's final ones."""
+    m = re.match(r"rl_model_(\d+)_steps$", model_path.stem)
+    if m:
+        return run_dir / f"rl_model_vecnormalize_{m.group(1)}_steps.pkl"
+    return run_dir / run_dir.name.rsplit("_", 1)[0] / "vecnormalize.pkl"
 
 
 def load_agent(run_dir: str | Path, which: str = "final", device: str = "cpu") -> Agent:
@@ -109,10 +135,9 @@ def load_agent(run_dir: str | Path, which: str = "final", device: str = "cpu") -
     env_kwargs.update((args or {}).get("env_kwargs") or {})
     est_kwargs, task_kwargs = split_kwargs(env_kwargs)
     model_path = find_model(run_dir, env_id, which)
-    model = ALGOS[algo].load(model_path, device=device)
+    model = algorithm_class(algo).load(model_path, device=device)
     obs_rms, clip_obs = None, 10.0
-    m = re.match(r"rl_model_(\d+)_steps$", model_path.stem)
-    vn = run_dir / f"rl_model_vecnormalize_{m.group(1)}_steps.pkl" if m else params / "vecnormalize.pkl"
+    vn = normalization_path(run_dir, model_path)
     if vn.is_file():
         import pickle
 
