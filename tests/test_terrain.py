@@ -136,3 +136,47 @@ def test_tile_at_and_reset_options():
         task.reset(options={"tile_types": [["lava"] * 3] * 3})
     with pytest.raises(ValueError, match="unknown reset options"):
         task.reset(options={"friction": 1.0})
+
+
+def test_payload_box_touches_each_tile_with_the_tiles_mu():
+    """payload_mass tows a box of foot material: its contact with a tile takes the tile's μ."""
+    from asmp_envs.sim.scene import PAYLOAD_GEOM, payload_offset
+
+    task = Go1TerrainTask(3, TaskConfig(tile_rows=4, tile_cols=4, spawn_margin=1.5, payload_mass=1.0))
+    task.seed(range(3), [np.random.default_rng(i) for i in range(3)])
+    task.reset()
+    a = task._payload_qpos
+    trunk_to_box = np.linalg.norm(task.qpos[:, a : a + 2] - task.qpos[:, 0:2], axis=1)
+    np.testing.assert_allclose(trunk_to_box, abs(payload_offset()), rtol=1e-9)  # behind each robot
+    for _ in range(10):
+        task.step(np.zeros((3, 12)), autoreset=False)
+    box = task.model.geom(PAYLOAD_GEOM).id
+    assert task.model.body_mass[task.model.geom_bodyid[box]] == pytest.approx(1.0)
+    seen = 0
+    for i in range(3):
+        m, d = task.batch.get_model(i), task.batch.get_data(i)
+        mujoco.mj_forward(m, d)
+        for c in d.contact[: d.ncon]:
+            if box in (c.geom1, c.geom2):
+                geom = c.geom2 if c.geom1 == box else c.geom1
+                tile = int(np.flatnonzero(task.scene.tile_geom_ids == geom)[0])
+                assert c.friction[0] == pytest.approx(task.tile_friction[i, tile])
+                seen += 1
+    assert seen >= 3  # every box rests on the ground
+    with pytest.raises(ValueError, match="payload_mass"):
+        TaskConfig(payload_mass=-1.0)
+
+
+def test_payload_mass_is_a_json_env_kwarg():
+    import json
+
+    import gymnasium as gym
+
+    import asmp_envs  # noqa: F401
+
+    env = gym.make("Go1Friction-v0", payload_mass=1.0, tile_rows=4, tile_cols=4, spawn_margin=1.5)
+    assert json.loads(json.dumps(env.spec.kwargs))["payload_mass"] == 1.0
+    env.reset(seed=0)
+    obs, *_ = env.step(env.action_space.sample())
+    assert obs.shape == env.observation_space.shape  # the robot's observation is unchanged by the box
+    env.close()

@@ -183,6 +183,7 @@ class Go1Env(gym.Env):
     | edge_margin, spawn_margin | 1.0, 3.0 | m |
     | added_mass_range | (-0.5, 1.5) | kg on the trunk |
     | motor_strength_range | (0.9, 1.1) | |
+    | payload_mass | 0 | kg of a box towed behind the trunk (foot-like material; 0: none) |
     | joint_noise | 0.05 | rad at reset |
     | nthread | 2 | threads of mujoco.batch |
 

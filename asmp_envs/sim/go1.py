@@ -51,6 +51,7 @@ HIP_MASS = 0.680
 THIGH_MASS = 1.009
 CALF_MASS = 0.136
 FOOT_MASS = 0.050
+FOOT_FRICTION = (1.0, 0.02, 0.01)  # unused on the terrain: a tile (priority 1) sets its contacts' friction
 TOTAL_MASS = TRUNK_MASS + 4 * (HIP_MASS + THIGH_MASS + CALF_MASS + FOOT_MASS)
 
 # Joint ranges (rad), per joint of one leg: hip abduction, thigh, knee.
@@ -184,7 +185,7 @@ def add_go1(spec: mujoco.MjSpec, height: float = NOMINAL_HEIGHT + 0.02) -> mujoc
             rgba=_DARK,
         )
         _collision(g)
-        g.friction = [1.0, 0.02, 0.01]
+        g.friction = list(FOOT_FRICTION)
         g.density = 0
         # The touch sensor's site is a little larger than the foot, so it sees the foot's contact.
         calf.add_site(

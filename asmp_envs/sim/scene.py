@@ -106,24 +106,40 @@ def build_scene(
     )
 
 
+PAYLOAD_BODY, PAYLOAD_JOINT, PAYLOAD_GEOM = "payload", "payload_root", "payload_geom"
+PAYLOAD_SIZE = (0.2, 0.15, 0.1)  # half-sizes (m)
+ROPE_LENGTH = 0.8
+ROPE_TRUNK_X = -0.2  # the rope's anchor on the trunk, trunk frame (m)
+
+
+def payload_offset(size: tuple[float, float, float] = PAYLOAD_SIZE, rope_length: float = ROPE_LENGTH) -> float:
+    """x of the box centre in the trunk's heading frame at rest: behind the trunk, rope nearly taut."""
+    return ROPE_TRUNK_X - rope_length + 0.05 - size[0]
+
+
 def add_towed_box(
     mass: float = 5.0,
-    size: tuple[float, float, float] = (0.2, 0.15, 0.1),
-    rope_length: float = 0.8,
-    friction: float = 1.0,
+    size: tuple[float, float, float] = PAYLOAD_SIZE,
+    rope_length: float = ROPE_LENGTH,
+    friction: tuple[float, float, float] = go1.FOOT_FRICTION,
 ) -> Callable[[mujoco.MjSpec, mujoco.MjsBody], None]:
-    """An ``extra_bodies`` callable: a box behind the robot, tied to the trunk by a rope."""
+    """An ``extra_bodies`` callable: a box behind the robot, tied to the trunk by a rope.
+
+    The box is of the feet's material: priority 0 under the terrain's 1, so every box–tile
+    contact takes the tile's μ, as the feet's do (that contact is the whole drag effect).
+    """
     if mass <= 0 or rope_length <= 0:
         raise ValueError(f"mass and rope_length must be > 0, got {mass}, {rope_length}")
 
     def add(spec: mujoco.MjSpec, trunk: mujoco.MjsBody) -> None:
-        trunk.add_site(name="rope_trunk", pos=[-0.2, 0, 0])
-        x = -0.2 - rope_length + 0.05 - size[0]
-        box = spec.worldbody.add_body(name="payload", pos=[x, 0, size[2] + 0.01])
-        box.add_freejoint(name="payload_root")
-        g = box.add_geom(name="payload_geom", type=mujoco.mjtGeom.mjGEOM_BOX, size=list(size), mass=mass)
+        trunk.add_site(name="rope_trunk", pos=[ROPE_TRUNK_X, 0, 0])
+        x = payload_offset(size, rope_length)
+        box = spec.worldbody.add_body(name=PAYLOAD_BODY, pos=[x, 0, size[2] + 0.01])
+        box.add_freejoint(name=PAYLOAD_JOINT)
+        g = box.add_geom(name=PAYLOAD_GEOM, type=mujoco.mjtGeom.mjGEOM_BOX, size=list(size), mass=mass)
         g.contype, g.conaffinity, g.condim = go1.ROBOT_CONTYPE, go1.ROBOT_CONAFFINITY, 3
-        g.friction = [friction, 0.005, 0.0001]
+        g.priority = 0
+        g.friction = list(friction)
         g.rgba = [0.6, 0.45, 0.25, 1]
         box.add_site(name="rope_box", pos=[size[0], 0, 0])
         rope = spec.add_tendon(name="rope", limited=True, range=[0, rope_length])

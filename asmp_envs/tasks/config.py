@@ -35,6 +35,7 @@ REWARD_COMBINATIONS = ("positive_exp", "sum", "clip")
 # What the env can make: tile friction in (0, FRICTION_MAX], roughness in [0, ROUGHNESS_MAX] m.
 FRICTION_MAX = 10.0
 ROUGHNESS_MAX = 0.2
+PAYLOAD_MASS_MAX = 50.0  # kg
 
 
 def _pair(name: str, value: Any, lo: float = -math.inf, hi: float = math.inf) -> tuple:
@@ -87,6 +88,8 @@ class TaskConfig:
     fall_tilt: float = 1.0  # rad; also a fall: the trunk touches the ground
     edge_margin: float = 1.0  # m; an episode is truncated this close to the world's edge
     spawn_margin: float = 3.0  # m from the edge
+    # payload: a box of foot-like material towed behind the trunk by a rope (0 = none)
+    payload_mass: float = 0.0  # kg
     # domain randomisation
     added_mass_range: tuple[float, float] = (-0.5, 1.5)  # kg on the trunk
     motor_strength_range: tuple[float, float] = (0.9, 1.1)  # scales Kp, Kd and torque limit
@@ -142,6 +145,9 @@ class TaskConfig:
                 raise ValueError(f"command must be 3 finite numbers (vx, vy, yaw rate), got {self.command}")
         self.added_mass_range = _pair("added_mass_range", self.added_mass_range, -3.0, 20.0)
         self.motor_strength_range = _pair("motor_strength_range", self.motor_strength_range, 0.1, 3.0)
+        self.payload_mass = float(self.payload_mass)
+        if not (0.0 <= self.payload_mass <= PAYLOAD_MASS_MAX):
+            raise ValueError(f"payload_mass must lie in [0, {PAYLOAD_MASS_MAX}] kg (0: none), got {self.payload_mass}")
         if self.joint_noise < 0:
             raise ValueError(f"joint_noise must be >= 0, got {self.joint_noise}")
         if self.spawn_margin < self.edge_margin:

@@ -15,7 +15,15 @@ import mujoco.batch
 import numpy as np
 
 from asmp_envs.sim import go1
-from asmp_envs.sim.scene import PHYSICS_DT, Scene, build_scene
+from asmp_envs.sim.scene import (
+    PAYLOAD_JOINT,
+    PAYLOAD_SIZE,
+    PHYSICS_DT,
+    Scene,
+    add_towed_box,
+    build_scene,
+    payload_offset,
+)
 from asmp_envs.sim.terrain import TERRAIN_TYPES, TYPE_NAMES, make_tile_world
 from asmp_envs.tasks.config import TaskConfig
 
@@ -109,7 +117,8 @@ class Go1TerrainTask:
             roughness=cfg.tile_roughness,
             seed=cfg.world_seed,
         )
-        self.scene: Scene = build_scene(self.world)
+        payload = add_towed_box(mass=cfg.payload_mass) if cfg.payload_mass > 0 else None
+        self.scene: Scene = build_scene(self.world, extra_bodies=payload)
         self.model = self.scene.model
         self.dt = PHYSICS_DT * cfg.substeps
         self.max_episode_steps = int(round(cfg.episode_length_s / self.dt))
@@ -144,6 +153,7 @@ class Go1TerrainTask:
         mid, half = jr.mean(axis=1), (jr[:, 1] - jr[:, 0]) / 2
         self.soft_lower = mid - cfg.soft_joint_limit * half
         self.soft_upper = mid + cfg.soft_joint_limit * half
+        self._payload_qpos = self.model.joint(PAYLOAD_JOINT).qposadr[0] if payload is not None else None
         self.tile_roughness = self.world.roughness.ravel().copy()
         self.tile_type_friction = self.world.type_frictions()
 
@@ -216,6 +226,12 @@ class Go1TerrainTask:
             self.qpos[i, 0:3] = (xy[0], xy[1], z)
             self.qpos[i, 3:7] = (np.cos(yaw / 2), 0, 0, np.sin(yaw / 2))
             self.qpos[i, self._jq] = q
+            if self._payload_qpos is not None:  # the box rests behind the robot, rope nearly taut
+                a = self._payload_qpos
+                bxy = xy + payload_offset() * np.array([np.cos(yaw), np.sin(yaw)])
+                bz = PAYLOAD_SIZE[2] + self.tile_roughness[w.tile_at(bxy)] + 0.01
+                self.qpos[i, a : a + 3] = (bxy[0], bxy[1], bz)
+                self.qpos[i, a + 3 : a + 7] = (np.cos(yaw / 2), 0, 0, np.sin(yaw / 2))
             self.prev_xy[i] = xy
             self.prev_yaw[i] = yaw
             if "command" in options:
