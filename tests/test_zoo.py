@@ -105,9 +105,16 @@ def test_continue_training_restores_steps_estimator_and_optimizer(active_run, tm
     ckpt = sorted(active_run.glob("rl_model_*_steps.zip"), key=lambda p: int(p.stem.split("_")[2]))[-1]
     steps = int(ckpt.stem.split("_")[2])
     old = torch.load(active_run / f"estimator_{steps}_steps.pt", weights_only=False)
-    new_run = train(tmp_path, "ASMP-Go1-Active-v0", steps=1024, extra=["-i", str(ckpt)])
+    new_run = train(
+        tmp_path, "ASMP-Go1-Active-v0", steps=1024, extra=["-i", str(ckpt), "-tb", "runs", "--save-freq", "512"]
+    )
     model = PPO.load(new_run / "ASMP-Go1-Active-v0.zip")
     assert model.num_timesteps >= steps + 1024
+    from stable_baselines3.common.save_util import load_from_zip_file
+
+    for saved in [new_run / "ASMP-Go1-Active-v0.zip", *new_run.glob("rl_model_*_steps.zip")]:
+        data, _, _ = load_from_zip_file(saved)
+        assert "learn" not in data  # nothing of the resume machinery is pickled into a checkpoint
     new = torch.load(new_run / "estimator.pt", weights_only=False)
     assert new["extra"]["num_updates"] > old["extra"]["num_updates"]
     assert new["extra"]["num_samples"] > old["extra"]["num_samples"]

@@ -106,9 +106,17 @@ class ASMPExperimentManager(ExperimentManager):
         return super()._maybe_normalize(env, eval_env)
 
     def learn(self, model: BaseAlgorithm) -> None:
-        if self.continue_training:
-            model.learn = functools.partial(model.learn, reset_num_timesteps=False)
-        super().learn(model)
+        if not self.continue_training:
+            return super().learn(model)
+        # rl-zoo3 calls model.learn(n, ...): continue the step count. Patched on the class for this
+        # call only: a bound partial in the instance would be pickled into every checkpoint.
+        cls = type(model)
+        original = cls.learn
+        cls.learn = functools.partialmethod(original, reset_num_timesteps=False)
+        try:
+            super().learn(model)
+        finally:
+            cls.learn = original
 
 
 def warm_start(model: BaseAlgorithm, run_dir: str | Path) -> dict[str, Any]:
