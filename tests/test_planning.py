@@ -6,10 +6,10 @@ import math
 import numpy as np
 import pytest
 
+from asmp_envs.cameras import Camera
 from asmp_envs.planning.astar import astar, dijkstra_reference, path_cost
 from asmp_envs.planning.costmap import (
     FRICTION_BIN_CENTERS,
-    Camera,
     CostMap,
     GroundGrid,
     image_to_grid,

@@ -77,27 +77,30 @@ def _search_py(cost, start, goal, resolution, h_scale, offsets):  # pragma: no c
             break
         ur, uc = u // cols, u % cols
         cu = cost[ur, uc]
+        gu = g[u]
         for m in range(8):
             vr, vc = ur + offsets[m, 0], uc + offsets[m, 1]
             if vr < 0 or vr >= rows or vc < 0 or vc >= cols:
                 continue
+            v = vr * cols + vc
+            if closed[v]:
+                continue
             cv = cost[vr, vc]
-            if not math.isfinite(cv):
+            if not cv < math.inf:
                 continue
             if m >= 4:  # no corner cutting past an impassable cell
-                if not math.isfinite(cost[ur, vc]) or not math.isfinite(cost[vr, uc]):
+                if not (cost[ur, vc] < math.inf and cost[vr, uc] < math.inf):
                     continue
                 step = resolution * SQRT2
             else:
                 step = resolution
-            v = vr * cols + vc
-            if closed[v]:
-                continue
-            ng = g[u] + step * 0.5 * (cu + cv)
+            ng = gu + step * 0.5 * (cu + cv)
             if ng < g[v]:
                 g[v] = ng
                 parent[v] = u
-                f = ng + h_scale * resolution * math.hypot(vr - gr, vc - gc)
+                f = ng
+                if h_scale > 0.0:
+                    f += h_scale * resolution * math.sqrt((vr - gr) * (vr - gr) + (vc - gc) * (vc - gc))
                 if size == cap:  # grow the heap
                     cap *= 2
                     nf = np.empty(cap)

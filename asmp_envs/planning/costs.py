@@ -2,8 +2,11 @@
 
 The paper's protocol (Section 2.3, Figure 4): robots in parallel for 20 s, commanded 1.0 m/s
 forward on constant friction, μ every 0.25 from 0.25 to 3.0, once walking freely and once
-dragging a 1 kg payload. The metric is forward displacement per second (a robot that falls
-keeps the displacement it had made: it goes no further), with falls counted. Several seeds give
+dragging a 1 kg payload. The metric is forward displacement per second along +x (a robot that
+falls keeps the displacement it had made: it goes no further), with falls counted. The yaw-rate
+command holds each robot's heading on +x (gain ``HEADING_GAIN``), as the path follower does
+when the path is walked: under a plain straight command the policy drifts in heading by up to a
+radian in 20 s, and that drift is not what a cost per metre of path should measure. Several seeds give
 the spread; the curve through the seeds' mean (monotone-preserving cubic, PCHIP) evaluates at
 any μ, and a cost map asks it for seconds per metre.
 
@@ -28,6 +31,7 @@ from tqdm import tqdm
 DEFAULT_AGENT = Path(__file__).resolve().parents[2] / "trained_agents" / "ppo" / "ASMP-Go1-Passive-v0_1"
 FRICTIONS = tuple(float(m) for m in np.round(np.arange(0.25, 3.01, 0.25), 2))
 TASKS = {"free": 0.0, "drag": 1.0}  # task name -> payload mass (kg)
+HEADING_GAIN = 2.0  # (rad/s) per rad of heading error
 MIN_SPEED = 0.05  # m/s: below this a cell costs 20 s/m (the robot makes no real progress)
 
 
@@ -47,7 +51,8 @@ def measure_speeds(
     show_progress: bool = True,
 ) -> dict[str, Any]:
     """Forward displacement per second and falls of ``robots`` robots at each μ (one batch)."""
-    from asmp_envs.envs.vector import batched_base, spawn_line
+    from asmp_envs.envs.vector import batched_base
+    from asmp_envs.planning.follower import heading
 
     mus = np.repeat(np.asarray(frictions, dtype=float), robots)
     n = len(mus)
@@ -58,10 +63,10 @@ def measure_speeds(
     )  # fmt: skip
     base = batched_base(env)
     task = base.task
-    options = spawn_line(n, task.world.extent)
-    for opt, mu in zip(options, mus, strict=True):
-        opt["tile_friction"] = float(mu)
-    base.set_options(options)
+    # every robot from the same spot (the simulations are independent): a line across the world
+    # would start some near its side edges, and heading drift over 20 s takes them off the world
+    start = [-(task.world.extent[0] - 3.0), 0.0]
+    base.set_options([{"spawn_xy": start, "spawn_yaw": 0.0, "tile_friction": float(mu)} for mu in mus])
     obs = env.reset()
     x0 = task.qpos[:, 0].copy()
     x_end = x0.copy()
@@ -69,12 +74,19 @@ def measure_speeds(
     fell = np.zeros(n, dtype=bool)
     steps = int(round(seconds / task.dt))
     desc = f"payload {payload_mass:g} kg, seed {seed}"
-    for _ in tqdm(range(steps), desc=desc, leave=False, disable=not show_progress):
+    left = np.zeros(n, dtype=bool)
+    ids = np.arange(n)
+    for t in tqdm(range(steps), desc=desc, leave=False, disable=not show_progress):
+        # hold the heading along +x with the yaw-rate command, as the path follower does: the
+        # policy alone turns slowly under a straight command, which is not what is measured here
+        yaw_rate = np.clip(-HEADING_GAIN * heading(task.qpos[:, 3:7]), -1.0, 1.0)
+        base.set_command(ids, np.stack([np.full(n, command_vx), np.zeros(n), yaw_rate], 1))
         actions, _ = agent.model.predict(obs, deterministic=True)
         obs, _, dones, _ = env.step(actions)
         info = base.last_info
         x_end = np.where(alive, info["base_pos"][:, 0], x_end)  # taken before an autoreset moves the robot
         fell |= info["fell"] & alive
+        left |= dones & alive & ~info["fell"] & (t + 1 < steps)  # truncated early: off the world's edge
         alive &= ~dones
     env.close()
     speed = (x_end - x0) / seconds
@@ -84,6 +96,7 @@ def measure_speeds(
         "speed": per_mu.mean(axis=1).tolist(),
         "speed_robot_std": per_mu.std(axis=1).tolist(),
         "falls": falls.astype(int).tolist(),
+        "left_world": left.reshape(len(frictions), robots).sum(axis=1).astype(int).tolist(),
     }
 
 
@@ -154,8 +167,9 @@ def measure_cost_functions(
         "agent": str(agent_dir),
         "agent_model": agent.model_path.name,
         "agent_model_sha256": file_sha256(agent.model_path),
-        "protocol": f"{robots} robots per μ in parallel, {seconds:g} s, commanded 1.0 m/s forward on constant μ; "
-        "metric: forward displacement per second (a fallen robot keeps what it had made)",
+        "protocol": f"{robots} robots per μ in parallel, {seconds:g} s, commanded 1.0 m/s forward on constant μ, "
+        f"heading held on +x by the yaw-rate command (gain {HEADING_GAIN}); metric: displacement along +x per "
+        "second (a fallen robot keeps what it had made)",
         "frictions": list(frictions),
         "seeds": list(seeds),
         "robots": robots,
@@ -169,6 +183,7 @@ def measure_cost_functions(
     for name, mass in tasks.items():
         speeds = np.array([r["speed"] for r in by_task[name]])
         falls = np.array([r["falls"] for r in by_task[name]])
+        left = np.array([r["left_world"] for r in by_task[name]])
         result["tasks"][name] = {
             "payload_mass": mass,
             "speed_by_seed": speeds.tolist(),
@@ -176,6 +191,7 @@ def measure_cost_functions(
             "speed_mean": speeds.mean(axis=0).tolist(),
             "speed_std": speeds.std(axis=0).tolist(),
             "falls_total": falls.sum(axis=0).tolist(),
+            "left_world_total": left.sum(axis=0).tolist(),
             "robots_total": robots * len(seeds),
         }
     result["wall_s"] = time.time() - t0

@@ -175,7 +175,7 @@ def overhead_camera(task, height: int, width: int):
     """The calibration of the scene's overhead camera as the task's model places it now."""
     import mujoco
 
-    from asmp_envs.planning.costmap import Camera
+    from asmp_envs.cameras import Camera
     from asmp_envs.sim.scene import OVERHEAD_CAMERA
 
     data = mujoco.MjData(task.model)
