@@ -58,8 +58,8 @@ def main() -> None:
     rows = {}
     for name, cost in maps(n).items():
         s, g = (0, 0), (n - 1, n - 1)
-        a_ms, a = timed(lambda c=cost: astar(c, s, g, 0.05), args.repeats)
-        d_ms, d = timed(lambda c=cost: astar(c, s, g, 0.05, heuristic=False), args.repeats)
+        a_ms, a = timed(lambda c=cost, s=s, g=g: astar(c, s, g, 0.05), args.repeats)
+        d_ms, d = timed(lambda c=cost, s=s, g=g: astar(c, s, g, 0.05, heuristic=False), args.repeats)
         t = time.perf_counter()
         ref = dijkstra_reference(cost, s, g, 0.05)
         ref_total_ms = 1000 * (time.perf_counter() - t)
@@ -69,7 +69,7 @@ def main() -> None:
             "cost_astar": a.cost, "cost_dijkstra": d.cost, "cost_scipy": ref,
             "same_cost": bool(abs(a.cost - ref) <= 1e-9 * ref and abs(d.cost - ref) <= 1e-9 * ref),
         }  # fmt: skip
-        print(f"{name}: A* {a_ms:.1f} ms ({a.expanded:,} expanded), Dijkstra {d_ms:.1f} ms, scipy {ref_total_ms:.0f} ms")
+        print(f"{name}: A* {a_ms:.1f} ms ({a.expanded:,} expanded), Dijkstra {d_ms:.1f} ms, scipy {ref_total_ms:.0f}")
     result = {
         "command": "python benchmarks/planning_astar.py " + " ".join(f"--{k} {v}" for k, v in vars(args).items()),
         "machine": f"{platform.machine()}, 2 cores",
