@@ -61,3 +61,42 @@ class Camera:
         xy = self.pos[:2] + s[..., None] * d[..., :2]
         xy[~(s > 0)] = np.nan
         return xy
+
+
+@dataclass
+class EquirectCamera:
+    """An equirectangular (360°) camera: column = longitude, row = latitude.
+
+    ``rot``'s columns are the camera's forward (x), left (y) and up (z) axes in world
+    coordinates; longitude 0 (forward) is the image centre, +180° (left) towards column 0.
+    """
+
+    width: int
+    height: int
+    pos: np.ndarray
+    rot: np.ndarray
+
+    def project(self, points: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        p = (np.asarray(points, dtype=float) - self.pos) @ self.rot
+        depth = np.linalg.norm(p, axis=-1)
+        lon = np.arctan2(p[..., 1], p[..., 0])
+        lat = np.arctan2(p[..., 2], np.hypot(p[..., 0], p[..., 1]))
+        u = (0.5 - lon / (2 * np.pi)) * self.width - 0.5
+        v = (0.5 - lat / np.pi) * self.height - 0.5
+        return u, v, depth
+
+    def directions(self) -> np.ndarray:
+        """(H, W, 3) unit view direction of every pixel, in the camera frame (x fwd, y left, z up)."""
+        v, u = np.mgrid[0 : self.height, 0 : self.width].astype(float)
+        lon = (0.5 - (u + 0.5) / self.width) * 2 * np.pi
+        lat = (0.5 - (v + 0.5) / self.height) * np.pi
+        return np.stack([np.cos(lat) * np.cos(lon), np.cos(lat) * np.sin(lon), np.sin(lat)], -1)
+
+
+def camera_from_dict(spec: dict, pos: np.ndarray, rot: np.ndarray) -> Camera | EquirectCamera:
+    """The camera a data set's manifest describes, at one frame's pose."""
+    if spec["model"] == "perspective":
+        return Camera(spec["width"], spec["height"], spec["fovy_deg"], pos, rot)
+    if spec["model"] == "equirect":
+        return EquirectCamera(spec["width"], spec["height"], pos, rot)
+    raise ValueError(f"unknown camera model {spec['model']!r}: 'perspective' or 'equirect'")

@@ -1,0 +1,143 @@
+"""Vision: traversal collection, its on-disk format, and the labels projected into the frames."""
+
+import json
+
+import numpy as np
+import pytest
+
+from asmp_envs.vision.dataset import SEG_ROBOT, SEG_SKY, TraversalDataset
+
+
+@pytest.fixture(scope="module")
+def agent():
+    from asmp_envs.agents import load_agent
+    from asmp_envs.planning.costs import DEFAULT_AGENT
+
+    return load_agent(DEFAULT_AGENT)
+
+
+@pytest.fixture(scope="module")
+def dataset(agent, tmp_path_factory):
+    from asmp_envs.vision.collect import collect
+
+    out = tmp_path_factory.mktemp("traversals")
+    collect(agent, out, minutes=0.2, robots=2, episode_s=6.0, show_progress=False)  # 60 frames
+    return out
+
+
+def test_collection_writes_a_numpy_readable_chunked_data_set(dataset):
+    manifest = json.loads((dataset / "manifest.json").read_text())
+    assert manifest["camera"]["model"] == "perspective" and len(manifest["shards"]) == 2
+    with np.load(dataset / manifest["shards"][0]["file"]) as z:  # NumPy alone reads it
+        rgb, seg, steps = z["rgb"], z["seg"], z["frame_step"]
+        assert rgb.shape[1:] == (240, 320, 3) and rgb.dtype == np.uint8
+        assert seg.shape == rgb.shape[:3] and len(steps) == len(rgb) == 30
+        np.testing.assert_array_equal(np.diff(steps), 10)  # 5 fps at 50 Hz
+        assert z["estimate"].shape == (len(z["alive"]), 7)
+        assert (seg >= 0).mean() > 0.3 and (seg == SEG_SKY).any()
+        mu = z["tile_mu"][seg[seg >= 0]]
+        assert set(np.round(mu.astype(float), 2).tolist()) <= {0.25, 1.17, 2.08, 3.0}  # the terrain types' μ
+        # the estimated odometry starts at the true pose and drifts from it
+        drift = np.linalg.norm(z["est_xy"] - z["true_xy"], axis=1)
+        assert drift[0] < 0.05 and np.isfinite(drift).all()
+
+
+def test_labels_with_the_true_pose_fall_on_the_tiles_the_robot_crossed(dataset):
+    from asmp_envs.vision.labels import dataset_world, frame_labels
+
+    ds = TraversalDataset(dataset)
+    world = dataset_world(ds.manifest)
+    total = centre = crossed = 0
+    for shard in ds.shards():
+        for f in range(len(shard["frame_step"])):
+            lab = frame_labels(shard, f, ds.camera, world, true_pose=True)
+            seg = shard["seg"][f][lab.rows, lab.cols]
+            assert (seg != SEG_ROBOT).all()  # hidden by the robot: skipped
+            total += len(seg)
+            centre += int((seg == lab.tile).sum())
+            crossed += int((seg[:, None] == lab.crossed).any(axis=1).sum())
+    assert total > 10_000
+    assert crossed / total >= 0.95  # on a tile that the trunk-wide footprint crossed
+    assert centre / total >= 0.85  # on the tile under the footprint's centre line (straddles lose the rest)
+
+
+def test_labels_from_estimated_odometry_carry_the_estimate_felt_there(dataset):
+    from asmp_envs.vision.labels import dataset_world, frame_labels, overlay
+
+    ds = TraversalDataset(dataset)
+    shard = ds.shard(0)
+    world = dataset_world(ds.manifest)
+    f = len(shard["frame_step"]) // 2
+    lab = frame_labels(shard, f, ds.camera, world)
+    assert len(lab.mu) > 0
+    np.testing.assert_array_equal(lab.mu, shard["estimate"][lab.step + 15, 0])  # ê 0.3 s after passing
+    assert (lab.step > shard["frame_step"][f]).all()  # a forward camera sees where it will walk
+    img = overlay(shard["rgb"][f], lab)
+    assert img.shape == shard["rgb"][f].shape and (img != shard["rgb"][f]).any()
+
+
+def test_bad_data_gives_errors_that_name_the_file(dataset, tmp_path):
+    import shutil
+
+    copy = tmp_path / "copy"
+    shutil.copytree(dataset, copy)
+    manifest = json.loads((copy / "manifest.json").read_text())
+    bad = copy / manifest["shards"][1]["file"]
+    bad.write_bytes(bad.read_bytes()[:1000])
+    ds = TraversalDataset(copy)
+    ds.shard(0)
+    with pytest.raises(ValueError, match=bad.name):
+        ds.shard(1)
+    other = dict(manifest["camera"], fovy_deg=90.0)
+    with pytest.raises(ValueError, match="was recorded with camera"):
+        TraversalDataset(copy, camera=other)
+    with pytest.raises(FileNotFoundError, match="not a traversal data set"):
+        TraversalDataset(tmp_path)
+
+
+def test_an_interrupted_collection_keeps_the_shards_it_wrote(agent, tmp_path, monkeypatch):
+    from asmp_envs.vision import collect as collect_module
+
+    real, calls = collect_module.write_shard, []
+
+    def write_then_die(*args, **kwargs):
+        calls.append(1)
+        if len(calls) == 2:
+            raise KeyboardInterrupt  # killed while writing the second shard
+        return real(*args, **kwargs)
+
+    monkeypatch.setattr(collect_module, "write_shard", write_then_die)
+    with pytest.raises(KeyboardInterrupt):
+        collect_module.collect(agent, tmp_path, minutes=0.1, robots=2, episode_s=3.0, show_progress=False)
+    ds = TraversalDataset(tmp_path)
+    assert len(ds) == 1 and len(ds.shard(0)["frame_step"]) == 15
+
+
+def test_a_camera_inside_the_body_or_at_the_sky_is_refused():
+    from asmp_envs.vision.collect import check_camera
+
+    seg = np.full((10, 10), 3, np.int16)
+    check_camera(seg)
+    seg[:6] = SEG_ROBOT
+    with pytest.raises(ValueError, match="inside the robot"):
+        check_camera(seg)
+    seg[:] = SEG_SKY
+    with pytest.raises(ValueError, match="sky"):
+        check_camera(seg)
+
+
+def test_the_equirectangular_camera_projects_where_its_cube_render_shows(agent, tmp_path):
+    from asmp_envs.vision.collect import collect
+    from asmp_envs.vision.labels import dataset_world, frame_labels
+
+    camera = {"model": "equirect", "width": 256, "height": 128, "cube_size": 128}
+    collect(agent, tmp_path, minutes=0.05, robots=1, episode_s=3.0, camera=camera, show_progress=False)
+    ds = TraversalDataset(tmp_path)
+    shard, world = ds.shard(0), dataset_world(ds.manifest)
+    total = hit = 0
+    for f in range(len(shard["frame_step"])):
+        lab = frame_labels(shard, f, ds.camera, world, true_pose=True, near=0.5, far=3.0)
+        seg = shard["seg"][f][lab.rows, lab.cols]
+        total += len(seg)
+        hit += int((seg[:, None] == lab.crossed).any(axis=1).sum())
+    assert total > 100 and hit / total >= 0.9
