@@ -9,12 +9,12 @@ import pytest
 from asmp_envs.cameras import Camera
 from asmp_envs.planning.astar import astar, dijkstra_reference, path_cost
 from asmp_envs.planning.costmap import (
-    FRICTION_BIN_CENTERS,
     CostMap,
     GroundGrid,
     image_to_grid,
 )
 from asmp_envs.planning.costs import CostFunction
+from asmp_envs.vision.bins import FRICTION_BIN_CENTERS
 
 
 @pytest.mark.parametrize("seed", range(6))

@@ -141,3 +141,61 @@ def test_the_equirectangular_camera_projects_where_its_cube_render_shows(agent, 
         total += len(seg)
         hit += int((seg[:, None] == lab.crossed).any(axis=1).sum())
     assert total > 100 and hit / total >= 0.9
+
+
+def test_backbones_load_from_torchscript_and_from_a_state_dict(tmp_path):
+    import torch
+
+    from asmp_envs.vision.model import ConvBackbone, load_backbone
+
+    net = ConvBackbone(seed=3).eval()
+    x = torch.rand(1, 3, 24, 32)
+    torch.jit.save(torch.jit.trace(net, x), tmp_path / "script.pt")
+    torch.save(net.state_dict(), tmp_path / "state.pt")
+    for name in ("script.pt", "state.pt"):
+        loaded = load_backbone(tmp_path / name)
+        torch.testing.assert_close(loaded(x), net(x))
+        assert not any(p.requires_grad for p in loaded.parameters())  # frozen
+    torch.save({"not": torch.zeros(2)}, tmp_path / "other.pt")
+    with pytest.raises(ValueError, match="not a ConvBackbone"):
+        load_backbone(tmp_path / "other.pt")
+    with pytest.raises(FileNotFoundError):
+        load_backbone(tmp_path / "missing.pt")
+
+
+def test_the_head_learns_bins_and_the_model_reports_mean_and_spread():
+    from asmp_envs.vision.bins import FRICTION_BIN_CENTERS
+    from asmp_envs.vision.model import FrictionModel, RGBBackbone, mu_to_bin, train_head
+
+    assert mu_to_bin([0.0, 0.25, 3.0, 9.0]).tolist() == [0, 0, 19, 19]  # labels clipped into [0.25, 3]
+    rng = np.random.default_rng(0)
+    palette = np.eye(3)  # three "terrain types": red, green, blue, each with its own μ
+    type_mu = np.array([0.4, 1.6, 2.8])
+    kind = rng.integers(3, size=3000)
+    colour = palette[kind] * 0.8 + rng.uniform(0, 0.2, size=(3000, 3))
+    head, losses = train_head(colour, type_mu[kind], epochs=20, lr=1e-2)  # few samples: a larger step
+    assert losses[-1] < 0.5 * losses[0]
+    model = FrictionModel(RGBBackbone(), head)
+    img = (255 * (palette * 0.8 + 0.1))[None].astype(np.uint8)  # one pixel of each colour
+    probs, pred, spread = model.predict(img)
+    assert probs.shape == (1, 1, 3, 20) and np.allclose(probs.sum(-1), 1, atol=1e-5)
+    np.testing.assert_allclose(pred[0, 0], type_mu, atol=0.3)
+    assert (spread >= 0).all() and (spread < 0.5).all()
+    np.testing.assert_allclose(pred, probs @ FRICTION_BIN_CENTERS, rtol=1e-5)
+    with pytest.raises(ValueError, match="as many labels"):
+        train_head(colour, type_mu[kind][:10])
+
+
+def test_vision_evaluation_runs_end_to_end_at_a_tiny_size(dataset, tmp_path):
+    from asmp_envs.vision import evaluate
+
+    result = evaluate.main(
+        ["--train", f"passive={dataset}", "--test", str(dataset), "--out", str(tmp_path), "--epochs", "1",
+         "--per-frame", "16"]
+    )  # fmt: skip
+    assert set(result["rows"]) == {"passive", "oracle", "rgb_floor", "dense_ceiling"}
+    for row in result["rows"].values():
+        assert np.isfinite(row["rmse"]) and row["overhead_rmse"] > 0
+        assert np.allclose(np.array(row["confusion"]["rows_true_cols_predicted"]).sum(1)[:1], 1.0)
+    assert (tmp_path / "vision.json").is_file() and (tmp_path / "predictions_oracle.png").is_file()
+    assert result["inference_images_per_s_320x240"] > 0

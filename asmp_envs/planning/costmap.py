@@ -17,10 +17,7 @@ import numpy as np
 from asmp_envs.cameras import Camera
 from asmp_envs.planning.astar import astar, check_cost_grid
 from asmp_envs.planning.costs import CostFunction
-
-# The vision module's output: 20 equal-width bins of μ on [0.25, 3.0].
-FRICTION_BIN_EDGES = np.linspace(0.25, 3.0, 21)
-FRICTION_BIN_CENTERS = 0.5 * (FRICTION_BIN_EDGES[:-1] + FRICTION_BIN_EDGES[1:])
+from asmp_envs.vision.bins import FRICTION_BIN_CENTERS
 
 
 @dataclass

@@ -107,7 +107,10 @@ def build_scene(
 
 
 PAYLOAD_BODY, PAYLOAD_JOINT, PAYLOAD_GEOM = "payload", "payload_root", "payload_geom"
-PAYLOAD_SIZE = (0.2, 0.15, 0.1)  # half-sizes (m)
+# Half-sizes (m) of a low sled: a taller box (0.2, 0.15, 0.1) pulled at mid-height tipped over and
+# tumbled at μ above about 2 (friction at its base times its half-height beat its weight times its
+# half-length), which made dragging faster on grippier ground.
+PAYLOAD_SIZE = (0.25, 0.15, 0.04)
 ROPE_LENGTH = 0.8
 ROPE_TRUNK_X = -0.2  # the rope's anchor on the trunk, trunk frame (m)
 
@@ -141,7 +144,7 @@ def add_towed_box(
         g.priority = 0
         g.friction = list(friction)
         g.rgba = [0.6, 0.45, 0.25, 1]
-        box.add_site(name="rope_box", pos=[size[0], 0, 0])
+        box.add_site(name="rope_box", pos=[size[0], 0, -size[2] / 2])  # pulled low: no tipping moment to speak of
         rope = spec.add_tendon(name="rope", limited=True, range=[0, rope_length])
         rope.wrap_site("rope_trunk")
         rope.wrap_site("rope_box")

@@ -1,0 +1,246 @@
+"""Train the friction head on traversal labels and measure it against the true μ of every pixel.
+
+Rows (each a head on the same frozen backbone unless said):
+    <labeller>   labels from an agent's own estimator at its footprints (one per ``--train`` set)
+    oracle       the true μ at the same sparse footprints (of the first training set)
+    rgb_floor    a linear head on raw RGB, trained on the oracle labels
+    dense_ceiling  a head trained on the true μ of ground pixels everywhere in the frames
+Scored on held-out trajectories in a held-out world (``--test``): per-pixel RMSE of the predicted
+μ over all ground pixels (sky and robot masked), and over tiles no test robot walked on; a
+per-type confusion (the type whose μ is nearest the prediction); the same model on overhead
+(drone) views of the test world, which it never trained on.
+
+    python -m asmp_envs.vision.evaluate --train passive=data/passive active=data/active \\
+        --test data/test --out benchmarks/results/vision
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import sys
+import time
+from pathlib import Path
+from typing import Any
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from asmp_envs.vision.dataset import TraversalDataset
+from asmp_envs.vision.labels import dataset_world, frame_labels
+from asmp_envs.vision.model import ConvBackbone, FrictionModel, RGBBackbone, features_at, train_head
+
+
+def gather(
+    ds: TraversalDataset, backbones: dict[str, torch.nn.Module], per_frame: int = 256, seed: int = 0, show: bool = True
+) -> dict[str, dict[str, np.ndarray]]:
+    """Features (per backbone) and labels of sampled label pixels and of sampled ground pixels."""
+    rng = np.random.default_rng(seed)
+    world = dataset_world(ds.manifest)
+    dt = ds.manifest["dt"]
+    out: dict[str, dict[str, list]] = {
+        "footprint": {"est": [], "true": [], **{b: [] for b in backbones}},
+        "dense": {"true": [], **{b: [] for b in backbones}},
+    }
+    for shard in tqdm(list(ds.shards()), desc=f"features {ds.root.name}", disable=not show):
+        for f in range(len(shard["frame_step"])):
+            lab = frame_labels(shard, f, ds.camera, world, dt=dt)
+            seg = shard["seg"][f]
+            picks = {}
+            if len(lab.mu):
+                k = rng.choice(len(lab.mu), size=min(per_frame, len(lab.mu)), replace=False)
+                picks["footprint"] = (lab.rows[k], lab.cols[k])
+                out["footprint"]["est"].append(lab.mu[k])
+                out["footprint"]["true"].append(shard["tile_mu"][seg[lab.rows[k], lab.cols[k]]])
+            gr, gc = np.nonzero(seg >= 0)
+            if len(gr):
+                k = rng.choice(len(gr), size=min(per_frame, len(gr)), replace=False)
+                picks["dense"] = (gr[k], gc[k])
+                out["dense"]["true"].append(shard["tile_mu"][seg[gr[k], gc[k]]])
+            for name, net in backbones.items():
+                for kind, (r, c) in picks.items():
+                    out[kind][name].append(features_at(net, shard["rgb"][f], r, c))
+    return {kind: {k: np.concatenate(v) if v else np.zeros(0) for k, v in d.items()} for kind, d in out.items()}
+
+
+def walked_tiles(ds: TraversalDataset) -> set[int]:
+    world = dataset_world(ds.manifest)
+    tiles: set[int] = set()
+    for shard in ds.shards():
+        tiles |= set(world.tile_at(shard["true_xy"][shard["alive"]]).tolist())
+    return tiles
+
+
+def score(model: FrictionModel, ds: TraversalDataset, type_mus: dict[str, float], frames_every: int = 1) -> dict:
+    """RMSE over ground pixels, over never-walked tiles, and the per-type confusion."""
+    walked = walked_tiles(ds)
+    names = list(type_mus)
+    mus = np.array([type_mus[n] for n in names])
+    sq_all, n_all, sq_new, n_new = 0.0, 0, 0.0, 0
+    confusion = np.zeros((len(names), len(names)))
+    for shard in ds.shards():
+        for f in range(0, len(shard["frame_step"]), frames_every):
+            seg = shard["seg"][f]
+            ground = seg >= 0
+            _, mu, _ = model.predict(shard["rgb"][f])
+            pred, true = mu[0][ground], shard["tile_mu"][seg[ground]]
+            err = (pred - true) ** 2
+            sq_all += float(err.sum())
+            n_all += len(err)
+            new = ~np.isin(seg[ground], list(walked))
+            sq_new += float(err[new].sum())
+            n_new += int(new.sum())
+            t_idx = np.abs(true[:, None] - mus[None]).argmin(1)
+            p_idx = np.abs(pred[:, None] - mus[None]).argmin(1)
+            np.add.at(confusion, (t_idx, p_idx), 1)
+    confusion /= np.maximum(confusion.sum(1, keepdims=True), 1)
+    return {
+        "rmse": float(np.sqrt(sq_all / max(n_all, 1))),
+        "rmse_never_walked": float(np.sqrt(sq_new / n_new)) if n_new else None,
+        "pixels": n_all,
+        "pixels_never_walked": n_new,
+        "confusion": {"types": names, "rows_true_cols_predicted": confusion.round(3).tolist()},
+    }
+
+
+def overhead_views(ds: TraversalDataset, count: int = 4, size=(240, 320), height: float = 8.0, seed: int = 0):
+    """Drone views of the test world: RGB, true μ per pixel (NaN off the ground), ground mask."""
+    import mujoco
+
+    from asmp_envs.cameras import Camera
+    from asmp_envs.sim.scene import OVERHEAD_CAMERA, build_scene
+
+    world = dataset_world(ds.manifest)
+    tile_mu = ds.shard(0)["tile_mu"]
+    scene = build_scene(world)
+    model = scene.model
+    data = mujoco.MjData(model)
+    data.qpos[2] = -5.0  # the robot out of sight, under the ground
+    renderer = mujoco.Renderer(model, *size)
+    cam = model.camera(OVERHEAD_CAMERA).id
+    rng = np.random.default_rng(seed)
+    ex, ey = world.extent
+    views = []
+    for _ in range(count):
+        model.cam_pos[cam] = [rng.uniform(-ex / 2, ex / 2), rng.uniform(-ey / 2, ey / 2), height]
+        mujoco.mj_forward(model, data)
+        renderer.update_scene(data, camera=cam)
+        rgb = renderer.render()
+        camera = Camera(size[1], size[0], float(model.cam_fovy[cam]), data.cam_xpos[cam].copy(),
+                        data.cam_xmat[cam].reshape(3, 3).copy())  # fmt: skip
+        xy = camera.ground_points()
+        inside = (np.abs(xy[..., 0]) < ex) & (np.abs(xy[..., 1]) < ey)
+        mu = np.where(inside, tile_mu[world.tile_at(np.nan_to_num(xy))], np.nan)
+        views.append((rgb, mu))
+    renderer.close()
+    return views
+
+
+def score_overhead(model: FrictionModel, views) -> float:
+    sq, n = 0.0, 0
+    for rgb, mu in views:
+        ok = np.isfinite(mu)
+        pred = model.predict(rgb)[1][0]
+        sq += float(((pred[ok] - mu[ok]) ** 2).sum())
+        n += int(ok.sum())
+    return float(np.sqrt(sq / max(n, 1)))
+
+
+def figure(model: FrictionModel, ds: TraversalDataset, views, path: Path, title: str) -> None:
+    import cv2
+
+    def colour(mu):
+        level = np.clip((np.nan_to_num(mu, nan=0.25) - 0.25) / 2.75, 0, 1)
+        img = cv2.applyColorMap((255 * level).astype(np.uint8), cv2.COLORMAP_VIRIDIS)[..., ::-1].copy()
+        img[~np.isfinite(mu)] = 0
+        return img
+
+    rows = []
+    shard = ds.shard(0)
+    for f in (0, len(shard["frame_step"]) // 2):
+        seg = shard["seg"][f]
+        true = np.where(seg >= 0, shard["tile_mu"][np.maximum(seg, 0)], np.nan)
+        pred = model.predict(shard["rgb"][f])[1][0]
+        rows.append(np.concatenate([shard["rgb"][f], colour(np.where(seg >= 0, pred, np.nan)), colour(true)], 1))
+    for rgb, mu in views[:2]:
+        pred = model.predict(rgb)[1][0]
+        rows.append(np.concatenate([rgb, colour(pred), colour(mu)], 1))
+    img = np.concatenate(rows, 0)
+    cv2.putText(img, f"{title}: image | predicted mu | true mu (0.25-3.0)", (6, 16), cv2.FONT_HERSHEY_SIMPLEX, 0.45,
+                (255, 255, 255), 1, cv2.LINE_AA)  # fmt: skip
+    cv2.imwrite(str(path), cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
+
+
+def inference_speed(model: FrictionModel, size=(240, 320), repeats: int = 20) -> float:
+    x = torch.rand(1, 3, *size)
+    model(x)
+    t = time.perf_counter()
+    for _ in range(repeats):
+        model(x)
+    return repeats / (time.perf_counter() - t)
+
+
+def run(train_sets: dict[str, Path], test: Path, out: Path, per_frame: int = 256, epochs: int = 20) -> dict[str, Any]:
+    torch.set_num_threads(2)
+    first = TraversalDataset(next(iter(train_sets.values())))
+    test_ds = TraversalDataset(test, camera=first.camera)
+    backbones = {"conv": ConvBackbone(seed=0).eval(), "rgb": RGBBackbone()}
+    type_mus = {}
+    from asmp_envs.sim.terrain import TERRAIN_TYPES
+
+    type_mus = {name: TERRAIN_TYPES[name].friction for name in test_ds.manifest["world"]["types"]}
+    views = overhead_views(test_ds)
+    result: dict[str, Any] = {"train_sets": {k: str(v) for k, v in train_sets.items()}, "test_set": str(test), "rows": {}}
+    heads: dict[str, tuple[str, Any]] = {}
+    for i, (name, path) in enumerate(train_sets.items()):
+        ds = TraversalDataset(path, camera=first.camera)
+        data = gather(ds, backbones, per_frame)
+        fp = data["footprint"]
+        result.setdefault("labels", {})[name] = {
+            "pixels": int(len(fp["est"])),
+            "frames": sum(s["frames"] for s in ds.manifest["shards"]),
+            "label_rmse_vs_true": float(np.sqrt(np.mean((fp["est"] - fp["true"]) ** 2))),
+        }
+        heads[name] = ("conv", train_head(fp["conv"], fp["est"], epochs=epochs)[0])
+        if i == 0:
+            heads["oracle"] = ("conv", train_head(fp["conv"], fp["true"], epochs=epochs)[0])
+            heads["rgb_floor"] = ("rgb", train_head(fp["rgb"], fp["true"], epochs=epochs)[0])
+            dense = data["dense"]
+            heads["dense_ceiling"] = ("conv", train_head(dense["conv"], dense["true"], epochs=epochs)[0])
+    out.mkdir(parents=True, exist_ok=True)
+    for name, (bb, head) in tqdm(heads.items(), desc="score"):
+        model = FrictionModel(backbones[bb], head)
+        row = score(model, test_ds, type_mus)
+        row["overhead_rmse"] = score_overhead(model, views)
+        row["overhead_over_robot_view"] = row["overhead_rmse"] / row["rmse"]
+        result["rows"][name] = row
+        figure(model, test_ds, views, out / f"predictions_{name}.png", name)
+    result["inference_images_per_s_320x240"] = inference_speed(FrictionModel(backbones["conv"], heads["oracle"][1]))
+    return result
+
+
+def main(argv: list[str] | None = None) -> dict:
+    p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
+    p.add_argument("--train", nargs="+", required=True, help="name=dataset_dir, one per labeller")
+    p.add_argument("--test", type=Path, required=True)
+    p.add_argument("--out", type=Path, default=Path("vision_evaluation"))
+    p.add_argument("--per-frame", type=int, default=256, help="label pixels sampled per frame")
+    p.add_argument("--epochs", type=int, default=20)
+    args = p.parse_args(argv)
+    sets = {}
+    for item in args.train:
+        if "=" not in item:
+            raise SystemExit(f"--train takes name=dataset_dir, got {item!r}")
+        name, path = item.split("=", 1)
+        sets[name] = Path(path)
+    result = run(sets, args.test, args.out, args.per_frame, args.epochs)
+    result["command"] = "python -m asmp_envs.vision.evaluate " + " ".join(sys.argv[1:] if argv is None else argv)
+    (args.out / "vision.json").write_text(json.dumps(result, indent=2) + "\n")
+    for name, row in result["rows"].items():
+        print(f"{name}: RMSE {row['rmse']:.3f} (never walked {row['rmse_never_walked']}), overhead {row['overhead_rmse']:.3f}")
+    return result
+
+
+if __name__ == "__main__":
+    main()
