@@ -186,12 +186,12 @@ def run(train_sets: dict[str, Path], test: Path, out: Path, per_frame: int = 256
     first = TraversalDataset(next(iter(train_sets.values())))
     test_ds = TraversalDataset(test, camera=first.camera)
     backbones = {"conv": ConvBackbone(seed=0).eval(), "rgb": RGBBackbone()}
-    type_mus = {}
     from asmp_envs.sim.terrain import TERRAIN_TYPES
 
     type_mus = {name: TERRAIN_TYPES[name].friction for name in test_ds.manifest["world"]["types"]}
     views = overhead_views(test_ds)
-    result: dict[str, Any] = {"train_sets": {k: str(v) for k, v in train_sets.items()}, "test_set": str(test), "rows": {}}
+    result: dict[str, Any] = {"train_sets": {k: str(v) for k, v in train_sets.items()}, "test_set": str(test)}
+    result["rows"] = {}
     heads: dict[str, tuple[str, Any]] = {}
     for i, (name, path) in enumerate(train_sets.items()):
         ds = TraversalDataset(path, camera=first.camera)
@@ -238,7 +238,8 @@ def main(argv: list[str] | None = None) -> dict:
     result["command"] = "python -m asmp_envs.vision.evaluate " + " ".join(sys.argv[1:] if argv is None else argv)
     (args.out / "vision.json").write_text(json.dumps(result, indent=2) + "\n")
     for name, row in result["rows"].items():
-        print(f"{name}: RMSE {row['rmse']:.3f} (never walked {row['rmse_never_walked']}), overhead {row['overhead_rmse']:.3f}")
+        new = row["rmse_never_walked"]
+        print(f"{name}: RMSE {row['rmse']:.3f} (never walked {new}), overhead {row['overhead_rmse']:.3f}")
     return result
 
 
