@@ -172,6 +172,23 @@ def figure(model: FrictionModel, ds: TraversalDataset, views, path: Path, title:
     cv2.imwrite(str(path), cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
 
 
+def label_figure(ds: TraversalDataset, path: Path, count: int = 4) -> None:
+    """Frames with their labels (estimated odometry, ê 0.3 s after passing) painted in μ colours."""
+    import cv2
+
+    from asmp_envs.vision.labels import overlay
+
+    world = dataset_world(ds.manifest)
+    shard = ds.shard(0)
+    frames = np.linspace(len(shard["frame_step"]) // 4, len(shard["frame_step"]) - 30, count).astype(int)
+    dt = ds.manifest["dt"]
+    tiles = [overlay(shard["rgb"][f], frame_labels(shard, int(f), ds.camera, world, dt=dt)) for f in frames]
+    img = np.concatenate([np.concatenate(tiles[: count // 2], 1), np.concatenate(tiles[count // 2 :], 1)], 0)
+    cv2.putText(img, "labels: footprints 1-5 m ahead, coloured by the estimate felt there (viridis 0.25-3.0)",
+                (6, 16), cv2.FONT_HERSHEY_SIMPLEX, 0.4, (255, 255, 255), 1, cv2.LINE_AA)  # fmt: skip
+    cv2.imwrite(str(path), cv2.cvtColor(img, cv2.COLOR_RGB2BGR))
+
+
 def inference_speed(model: FrictionModel, size=(240, 320), repeats: int = 20) -> float:
     x = torch.rand(1, 3, *size)
     model(x)
@@ -209,6 +226,7 @@ def run(train_sets: dict[str, Path], test: Path, out: Path, per_frame: int = 256
             dense = data["dense"]
             heads["dense_ceiling"] = ("conv", train_head(dense["conv"], dense["true"], epochs=epochs)[0])
     out.mkdir(parents=True, exist_ok=True)
+    label_figure(first, out / "labels_overlay.png")
     for name, (bb, head) in tqdm(heads.items(), desc="score"):
         model = FrictionModel(backbones[bb], head)
         row = score(model, test_ds, type_mus)
