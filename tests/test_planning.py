@@ -187,7 +187,23 @@ def test_figure7_experiment_runs_end_to_end_at_a_tiny_size(tmp_path):
     }
     costs = tmp_path / "cf.json"
     costs.write_text(json.dumps({"frictions": mu, "tasks": tasks}))
-    result = experiment.run(experiment.DEFAULT_AGENT, costs, tmp_path, runs=1, video=False, max_seconds=1.0)
+    # a vision model that reads friction from colour: grey-ish pavement 1.6, green grass 3.0
+    from asmp_envs.vision.model import save_model, train_head
+
+    rng = np.random.default_rng(0)
+    grey = rng.uniform(0.3, 0.45, size=(1500, 1)) * np.ones((1, 3))
+    green = np.stack([rng.uniform(0.15, 0.5, 1500), rng.uniform(0.45, 0.8, 1500), rng.uniform(0.1, 0.3, 1500)], 1)
+    head, _ = train_head(
+        np.concatenate([grey, green]), np.r_[np.full(1500, 1.6), np.full(1500, 3.0)], epochs=20, lr=1e-2
+    )
+    save_model(tmp_path / "colour.pt", head, "rgb")
+    result = experiment.run(
+        experiment.DEFAULT_AGENT, costs, tmp_path, runs=1, video=False, max_seconds=1.0,
+        vision_models={"colour": tmp_path / "colour.pt"},
+    )  # fmt: skip
+    predicted = result["plans_from_prediction"]["colour"]
+    assert predicted["mean_predicted_mu"]["grass"] > predicted["mean_predicted_mu"]["pavement"]
+    assert predicted["drag"]["follows"] in ("sidewalk", "shortcut") and predicted["rmse_vs_true_mu"] < 1.5
     assert 1.12 < result["scene"]["length_ratio"] < 1.14  # the paper's 26 s / 23 s, fixed before any run
     # grass costs 2.5 s/m dragging against 1.25 on pavement: the sidewalk; walking they cost the same
     assert result["plans"]["drag"]["follows"] == "sidewalk"

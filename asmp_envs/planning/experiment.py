@@ -7,9 +7,9 @@ tiles. The robot goes from the sidewalk's west end S to its north end G: along t
 paper's 26 s / 23 s). An overhead camera 21 m up sees the whole scene.
 
 For each task (free walking; dragging a payload) the planner builds the cost map from the
-overhead image's per-pixel μ (here the true μ; the vision module's prediction when it lands),
-runs A*, and both candidate paths (sidewalk and shortcut) are walked ``runs`` times in both
-tasks by the path follower.
+overhead image's per-pixel μ (the true μ, and with ``--vision-model`` the vision model's 20-bin
+prediction of the overhead image), runs A*, and both candidate paths (sidewalk and shortcut) are
+walked ``runs`` times in both tasks by the path follower.
 
     python -m asmp_envs.planning.experiment --costs benchmarks/results/planning/cost_functions.json \\
         --out benchmarks/results/planning/figure7
@@ -110,6 +110,7 @@ def run(
     seed: int = 0,
     video: bool = True,
     max_seconds: float = 120.0,
+    vision_models: dict[str, Path] | None = None,
 ) -> dict:
     from asmp_envs.agents import load_agent
     from asmp_envs.planning.follower import execute_path
@@ -137,6 +138,19 @@ def run(
     }
     result["scene"]["length_ratio"] = result["scene"]["sidewalk_length_m"] / result["scene"]["shortcut_length_m"]
     maps = {}
+    for label, model_path in (vision_models or {}).items():  # plans from the vision model's prediction
+        from asmp_envs.vision.model import load_model
+
+        probs, mu_pred, _ = load_model(model_path).predict(rgb)
+        seen = np.isfinite(mu_image)
+        pred_plans = {}
+        for task, cf in costs.items():
+            plan = CostMap.from_distribution(probs[0], camera, grid, cf).plan(START, GOAL)
+            pred_plans[task] = {"follows": classify(plan.smooth_xy), "waypoints_cost_s": plan.smooth_cost_s}
+        on = {"pavement": seen & (np.abs(mu_image - 1.6) < 1e-6), "grass": seen & (np.abs(mu_image - 3.0) < 1e-6)}
+        pred_plans["mean_predicted_mu"] = {kind: float(mu_pred[0][mask].mean()) for kind, mask in on.items()}
+        pred_plans["rmse_vs_true_mu"] = float(np.sqrt(np.mean((mu_pred[0][seen] - mu_image[seen]) ** 2)))
+        result.setdefault("plans_from_prediction", {})[label] = {"model": str(model_path), **pred_plans}
     for task, cf in costs.items():
         cmap = CostMap.from_mu_image(mu_image, camera, grid, cf)
         maps[task] = cmap
@@ -215,8 +229,10 @@ def main(argv: list[str] | None = None) -> dict:
     p.add_argument("--runs", type=int, default=5)
     p.add_argument("--seed", type=int, default=0)
     p.add_argument("--no-video", action="store_true")
+    p.add_argument("--vision-model", nargs="*", default=[], help="name=model.pt: also plan from its prediction")
     args = p.parse_args(argv)
-    result = run(args.agent, args.costs, args.out, args.runs, args.seed, video=not args.no_video)
+    models = dict(item.split("=", 1) for item in args.vision_model)
+    result = run(args.agent, args.costs, args.out, args.runs, args.seed, video=not args.no_video, vision_models=models)
     result["command"] = "python -m asmp_envs.planning.experiment " + " ".join(sys.argv[1:] if argv is None else argv)
     (args.out / "figure7.json").write_text(json.dumps(result, indent=2) + "\n")
     for key, ex in result["executions"].items():

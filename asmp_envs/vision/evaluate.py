@@ -29,7 +29,7 @@ from tqdm import tqdm
 
 from asmp_envs.vision.dataset import TraversalDataset
 from asmp_envs.vision.labels import dataset_world, frame_labels
-from asmp_envs.vision.model import ConvBackbone, FrictionModel, RGBBackbone, features_at, train_head
+from asmp_envs.vision.model import ConvBackbone, FrictionModel, RGBBackbone, features_at, save_model, train_head
 
 
 def gather(
@@ -234,6 +234,7 @@ def run(train_sets: dict[str, Path], test: Path, out: Path, per_frame: int = 256
         row["overhead_over_robot_view"] = row["overhead_rmse"] / row["rmse"]
         result["rows"][name] = row
         figure(model, test_ds, views, out / f"predictions_{name}.png", name)
+        save_model(out / f"model_{name}.pt", head, bb, note=f"head trained on {name} labels of {result['train_sets']}")
     result["inference_images_per_s_320x240"] = inference_speed(FrictionModel(backbones["conv"], heads["oracle"][1]))
     return result
 

@@ -177,3 +177,25 @@ class FrictionModel(nn.Module):
     def predict(self, rgb: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
         probs, mu, spread = self(to_tensor(rgb))
         return probs.numpy(), mu.numpy(), spread.numpy()
+
+
+def save_model(path: str | Path, head: FrictionHead, backbone: str = "conv", seed: int = 0, note: str = "") -> None:
+    """Save a head with the name of its backbone (``conv`` with its seed, ``rgb``, or a backbone file)."""
+    torch.save({"backbone": backbone, "seed": seed, "channels": head.linear.in_features, "head": head.state_dict(),
+                "note": note}, path)  # fmt: skip
+
+
+def load_model(path: str | Path) -> FrictionModel:
+    """A ``FrictionModel`` saved by ``save_model``."""
+    path = Path(path)
+    if not path.is_file():
+        raise FileNotFoundError(f"no friction model {path}")
+    saved = torch.load(path, map_location="cpu", weights_only=False)
+    name = saved["backbone"]
+    if name == "conv":
+        backbone = ConvBackbone(saved["seed"])
+    else:
+        backbone = RGBBackbone() if name == "rgb" else load_backbone(name)
+    head = FrictionHead(saved["channels"])
+    head.load_state_dict(saved["head"])
+    return FrictionModel(backbone, head)
