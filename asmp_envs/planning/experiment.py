@@ -90,6 +90,17 @@ def overhead_view(agent) -> tuple[np.ndarray, np.ndarray, Any]:
     return rgb, mu, camera
 
 
+def pavement_fraction(path_xy: np.ndarray) -> float:
+    """The fraction of a path's length on the sidewalk's tiles."""
+    from asmp_envs.planning.follower import densify
+
+    pts, _ = densify(path_xy, 0.05)
+    cols = np.floor((pts[:, 0] + COLS * TILE / 2) / TILE).astype(int).clip(0, COLS - 1)
+    rows = np.floor((pts[:, 1] + ROWS * TILE / 2) / TILE).astype(int).clip(0, ROWS - 1)
+    grid = np.array(layout())
+    return float(np.mean(grid[rows, cols] == "pavement"))
+
+
 def classify(path_xy: np.ndarray) -> str:
     """Which candidate a planned path follows (the smaller mean distance to it)."""
     from asmp_envs.planning.follower import densify
@@ -146,7 +157,10 @@ def run(
         pred_plans = {}
         for task, cf in costs.items():
             plan = CostMap.from_distribution(probs[0], camera, grid, cf).plan(START, GOAL)
-            pred_plans[task] = {"follows": classify(plan.smooth_xy), "waypoints_cost_s": plan.smooth_cost_s}
+            pred_plans[task] = {
+                "follows": classify(plan.smooth_xy), "on_pavement": pavement_fraction(plan.smooth_xy),
+                "waypoints_cost_s": plan.smooth_cost_s, "waypoints_xy": plan.smooth_xy.round(3).tolist(),
+            }  # fmt: skip
         on = {"pavement": seen & (np.abs(mu_image - 1.6) < 1e-6), "grass": seen & (np.abs(mu_image - 3.0) < 1e-6)}
         pred_plans["mean_predicted_mu"] = {kind: float(mu_pred[0][mask].mean()) for kind, mask in on.items()}
         pred_plans["rmse_vs_true_mu"] = float(np.sqrt(np.mean((mu_pred[0][seen] - mu_image[seen]) ** 2)))
@@ -160,6 +174,7 @@ def run(
         predicted = {name: polyline_cost(cmap, cand)[0] for name, cand in CANDIDATES.items()}
         result["plans"][task] = {
             "follows": classify(plan.smooth_xy),
+            "on_pavement": pavement_fraction(plan.smooth_xy),
             "astar_cost_s": plan.cost_s,
             "astar_length_m": plan.length_m,
             "waypoints_xy": plan.smooth_xy.round(3).tolist(),
