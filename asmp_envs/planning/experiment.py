@@ -203,7 +203,6 @@ def run(
 def plot(rgb, camera, maps: dict, result: dict, path: Path) -> None:
     import cv2
 
-    from asmp_envs.planning.costmap import image_to_grid  # noqa: F401  (same calibration as the maps)
     from asmp_envs.planning.follower import draw_polyline
 
     panels = []

@@ -124,7 +124,7 @@ def execute_path(
     active = np.ones(runs, dtype=bool)
     dev_sum, dev_max, count = np.zeros(runs), np.zeros(runs), np.zeros(runs)
     traj: list[list] = [[] for _ in range(runs)]
-    frames, writer_cam = [], None
+    frames, camera = [], None
     if video is not None:
         from asmp_envs.envs.rendering import SceneRenderer
         from asmp_envs.sim.scene import OVERHEAD_CAMERA
@@ -132,7 +132,7 @@ def execute_path(
         renderer = SceneRenderer(task, OVERHEAD_CAMERA, size=(480, 640))
         if overhead:
             renderer.set_camera_pose(OVERHEAD_CAMERA, overhead["pos"], overhead.get("xyaxes"))
-        writer_cam = overhead_camera(task, 480, 640)
+        camera = overhead_camera(task, 480, 640)
     for t in tqdm(range(steps), desc="follow path", leave=False, disable=not show_progress):
         xy, yaw = task.qpos[:, 0:2].copy(), heading(task.qpos[:, 3:7])
         cmd, dev = follower.commands(xy, yaw)
@@ -152,7 +152,7 @@ def execute_path(
         fell |= active & info["fell"]
         active &= ~(arrived | dones)
         if video is not None and t % 5 == 0:
-            frames.append(_draw(renderer.render(0), writer_cam, path_xy, np.array(traj[0])))
+            frames.append(_draw(renderer.render(0), camera, path_xy, np.array(traj[0])))
         if not active.any():
             break
     env.close()

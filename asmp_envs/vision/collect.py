@@ -84,8 +84,7 @@ class FrameRenderer:
         # geom id -> segmentation label: tile id, sky, or robot (the Go1 and anything it tows)
         lut = np.full(model.ngeom + 1, SEG_SKY, dtype=np.int16)
         lut[task.scene.tile_geom_ids] = np.arange(len(task.scene.tile_geom_ids))
-        robot_root = model.body_rootid[task.scene.trunk_body_id]
-        robot = (model.body_rootid[model.geom_bodyid] == robot_root) | (model.geom_bodyid > task.scene.trunk_body_id)
+        robot = model.geom_bodyid >= task.scene.trunk_body_id  # the Go1's bodies, then what it tows, follow the terrain
         lut[:-1][robot & (lut[:-1] == SEG_SKY)] = SEG_ROBOT
         self.lut = lut
 
