@@ -3,8 +3,8 @@
 A cell's cost for a task is the *expected* cost over the predicted μ distribution,
 Σ_k p_k · c(μ_k) over the 20 bins (not the cost of the expected μ: c is not linear). The camera
 calibration (MuJoCo pinhole: looks along its -z, image up = its +y) maps each ground cell
-(z = 0) into the image; cells the camera does not see are impassable (``inf``). The true μ can
-stand in for a prediction (one-hot), from the world directly or through the camera.
+(z = 0) into the image; cells the camera does not see are impassable (``inf``). A true μ image
+can stand in for a prediction (``from_mu_image``).
 """
 
 from __future__ import annotations
@@ -103,11 +103,6 @@ class CostMap:
         """From a per-pixel μ image (the true μ, say): cost c(μ) per pixel, sampled per cell."""
         mu = np.asarray(mu, dtype=float)
         return cls._from_pixels(cost_fn.seconds_per_metre(mu), camera, grid, cost_fn.task)
-
-    @classmethod
-    def from_mu_grid(cls, mu: np.ndarray, grid: GroundGrid, cost_fn: CostFunction) -> CostMap:
-        """From μ already on the ground grid (the world's true μ)."""
-        return cls(cost_fn.seconds_per_metre(mu), grid, cost_fn.task)
 
     @classmethod
     def _from_pixels(cls, per_pixel: np.ndarray, camera: Camera, grid: GroundGrid, task: str) -> CostMap:
