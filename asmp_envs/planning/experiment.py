@@ -125,6 +125,7 @@ def run(
 ) -> dict:
     from asmp_envs.agents import load_agent
     from asmp_envs.planning.follower import execute_path
+    from asmp_envs.vision.model import load_model
 
     agent = load_agent(agent_dir)
     costs = {task: CostFunction.load(costs_path, task) for task in ("free", "drag")}
@@ -150,8 +151,6 @@ def run(
     result["scene"]["length_ratio"] = result["scene"]["sidewalk_length_m"] / result["scene"]["shortcut_length_m"]
     maps = {}
     for label, model_path in (vision_models or {}).items():  # plans from the vision model's prediction
-        from asmp_envs.vision.model import load_model
-
         probs, mu_pred, _ = load_model(model_path).predict(rgb)
         seen = np.isfinite(mu_image)
         pred_plans = {}
