@@ -12,7 +12,9 @@ from asmp_envs.estimation.evaluation import (
     _Histories,
     _spearman,
     compare,
+    contact_slip,
     evaluate_agent,
+    foot_slip_speeds,
     rollout,
 )
 from asmp_envs.estimation.wrappers import EstimatorVecEnv
@@ -90,3 +92,18 @@ def test_spearman_handles_ties_and_order():
     assert _spearman(np.array([1.0, 2, 3, 4]), np.array([10.0, 20, 30, 40])) == pytest.approx(1.0)
     assert _spearman(np.array([1.0, 2, 3, 4]), np.array([4.0, 3, 2, 1])) == pytest.approx(-1.0)
     assert _spearman(np.array([1.0, 1, 2, 2]), np.array([0.5, 0.5, 3, 3])) == pytest.approx(1.0)
+
+
+def test_foot_slip_counts_only_feet_in_contact():
+    nan = np.nan
+    np.testing.assert_allclose(contact_slip(np.array([[nan, 1.0, 3.0, nan], [nan] * 4])), [2.0, nan])
+
+    class Task:
+        @staticmethod
+        def _kinematics():
+            vel = np.zeros((1, 4, 3))
+            vel[0, :, 0], vel[0, :, 2] = [0.3, 0.0, 4.0, 0.0], 9.0  # vertical speed is not slip
+            return {"foot_vel": vel}
+
+    out = foot_slip_speeds(Task(), {"foot_contact": np.array([[True, True, False, False]])})
+    np.testing.assert_allclose(out, [[0.3, 0.0, nan, nan]])

@@ -67,6 +67,26 @@ def test_per_robot_sampled_friction_reaches_the_contact():
     assert len(set(np.round(mus, 6))) > 1  # robots really differ
 
 
+def test_robot_friction_source_gives_one_mu_per_robot_and_episode():
+    task = Go1TerrainTask(4, TaskConfig(tile_rows=4, tile_cols=4, spawn_margin=1.5, friction_source="robot"))
+    task.seed(range(4), [np.random.default_rng(i) for i in range(4)])
+    task.reset()
+    first = task.tile_friction.copy()
+    assert np.all(first == first[:, :1])  # every tile of a robot's world has its μ
+    assert len(np.unique(first[:, 0])) == 4 and np.all((first >= 0.25) & (first <= 3.0))
+    task.step(np.zeros((4, 12)), autoreset=False)
+    _, _, _, _, info = task.step(np.zeros((4, 12)), autoreset=False)
+    np.testing.assert_allclose(info["terrain_friction"], first[:, 0])
+    for i in range(4):
+        for _, mu in _foot_contact_mu(task, i):
+            assert mu == pytest.approx(first[i, 0])
+    task.reset([1])
+    assert task.tile_friction[1, 0] != first[1, 0] and np.all(task.tile_friction[1] == task.tile_friction[1, 0])
+    np.testing.assert_array_equal(task.tile_friction[[0, 2, 3]], first[[0, 2, 3]])
+    with pytest.raises(ValueError, match="friction_source must be one of"):
+        TaskConfig(friction_source="robots")
+
+
 def _slide_on_slope(mu, slope_deg=30.0, seconds=1.0):
     """A block of foot material on a tile of friction mu, on a slope (gravity tilted)."""
 

@@ -91,6 +91,18 @@ class Rollout:
     extra: dict = field(default_factory=dict)
 
 
+def foot_slip_speeds(task, info: dict[str, np.ndarray]) -> np.ndarray:
+    """(N, 4) horizontal speed (m/s) of each foot in contact, NaN for a foot in the air."""
+    speed = np.linalg.norm(task._kinematics()["foot_vel"][..., :2], axis=-1)
+    return np.where(info["foot_contact"], speed, np.nan)
+
+
+def contact_slip(foot_slip: np.ndarray) -> np.ndarray:
+    """(N,) mean slip speed over the feet in contact (NaN when none is)."""
+    n = np.sum(~np.isnan(foot_slip), axis=1)
+    return np.where(n > 0, np.nansum(foot_slip, axis=1) / np.maximum(n, 1), np.nan)
+
+
 def rollout(agent, grid: EvaluationGrid, roughness: float | None, show_progress: bool = True) -> Rollout:
     """Run the frozen agent on one world: constant ``roughness`` with one μ of the grid per robot
     (``grid.robots`` each), or (None) a tiled world of random μ and roughness per tile.
@@ -140,10 +152,6 @@ def rollout(agent, grid: EvaluationGrid, roughness: float | None, show_progress:
         actions, _ = agent.model.predict(obs, deterministic=True)
         obs, _, dones, _ = env.step(actions)
         info = base.last_info
-        k = task._kinematics()
-        contact = info["foot_contact"]
-        speed = np.linalg.norm(k["foot_vel"][..., :2], axis=-1)
-        n_contact = contact.sum(axis=1)
         out["obs"][t] = est_env.estimation.history[:, -1]
         if dones.any():  # the history of an ended robot was refilled: its last obs is the final one
             out["obs"][t, dones] = info["final_obs"][dones]
@@ -152,7 +160,7 @@ def rollout(agent, grid: EvaluationGrid, roughness: float | None, show_progress:
         out["alive"][t] = alive
         out["valid"][t] = alive & (t + 1 >= h)  # the history holds h observations of this episode
         out["torque_sq"][t] = np.sum(task.actuator_force**2, axis=1)
-        out["slip"][t] = np.where(n_contact > 0, (speed * contact).sum(axis=1) / np.maximum(n_contact, 1), np.nan)
+        out["slip"][t] = contact_slip(foot_slip_speeds(task, info))
         out["vx"][t] = info["base_lin_vel"][:, 0]
         fell |= info["fell"] & alive
         alive &= ~dones

@@ -32,6 +32,7 @@ DEFAULT_REWARD_SCALES: dict[str, float] = {
     "action_smoothness": -0.1,
 }
 REWARD_COMBINATIONS = ("positive_exp", "sum", "clip")
+FRICTION_SOURCES = ("uniform", "robot", "type")
 # What the env can make: tile friction in (0, FRICTION_MAX], roughness in [0, ROUGHNESS_MAX] m.
 FRICTION_MAX = 10.0
 ROUGHNESS_MAX = 0.2
@@ -52,7 +53,9 @@ def _pair(name: str, value: Any, lo: float = -math.inf, hi: float = math.inf) ->
 class TaskConfig:
     # terrain
     friction_range: tuple[float, float] = (0.25, 3.0)
-    friction_source: str = "uniform"  # "uniform": U(friction_range) per tile; "type": tile's type
+    # "uniform": U(friction_range) per tile; "robot": one U(friction_range) for all of a robot's tiles
+    # per episode (walk-these-ways' per-robot randomisation); "type": the tile type's μ
+    friction_source: str = "uniform"
     roughness_levels: tuple[float, ...] | None = None  # None: flat world
     tile_layout: list | None = None  # grid of terrain type names
     tile_roughness: list | None = None  # grid of roughness values (m)
@@ -100,8 +103,8 @@ class TaskConfig:
         self.friction_range = _pair("friction_range", self.friction_range, 0.0, FRICTION_MAX)
         if self.friction_range[0] <= 0:
             raise ValueError(f"friction_range must be > 0, got {self.friction_range}")
-        if self.friction_source not in ("uniform", "type"):
-            raise ValueError(f"friction_source must be 'uniform' or 'type', got {self.friction_source!r}")
+        if self.friction_source not in FRICTION_SOURCES:
+            raise ValueError(f"friction_source must be one of {FRICTION_SOURCES}, got {self.friction_source!r}")
         if self.roughness_levels is not None:
             self.roughness_levels = tuple(float(x) for x in self.roughness_levels)
             if any(not (0 <= x <= ROUGHNESS_MAX) for x in self.roughness_levels):

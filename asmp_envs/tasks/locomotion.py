@@ -207,6 +207,8 @@ class Go1TerrainTask:
                 mu = friction_override
             elif cfg.friction_source == "type":
                 mu = self.tile_type_friction
+            elif cfg.friction_source == "robot":
+                mu = np.full(w.num_tiles, rng.uniform(*cfg.friction_range))
             else:
                 mu = rng.uniform(*cfg.friction_range, size=w.num_tiles)
             self.tile_friction[i] = mu

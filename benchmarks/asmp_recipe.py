@@ -1,0 +1,205 @@
+"""Active-SE recipe trials: train each trial with ``zoo.train``, score it with ``zoo.evaluate_estimation``.
+
+    python benchmarks/asmp_recipe.py run passive_robot active_robot   # train + evaluate, in order
+    python benchmarks/asmp_recipe.py table                            # the markdown trial table
+    python benchmarks/asmp_recipe.py list                             # the trials and their commands
+
+Every trial is one seed (0), a fixed number of env steps, and names the Passive-SE trial it is
+compared with (the same recipe without the estimation reward): the loss ratios are Active-SE's
+over that partner's, on the on-policy measure (the policy's own concurrent estimator) and the
+data-informativeness measure (a fresh estimator refitted on the frozen policy's data), both on the
+constant-μ grid of ``asmp_envs.estimation.evaluation``. The ``setup_*`` rows are the from-scratch
+10M-step runs of ``benchmarks/results/asmp/setup/`` (their evaluation files are read from there).
+
+Resumable: a trial whose final model exists is not trained again, one whose evaluation file exists
+is not evaluated again, and an interrupted training resumes from its newest checkpoint. Training
+minutes and steps go to ``benchmarks/results/asmp/recipe/trials.json``.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import subprocess
+import sys
+import time
+from dataclasses import dataclass
+from pathlib import Path
+
+from asmp_envs.estimation.training import latest_checkpoint
+
+ROOT = Path(__file__).resolve().parent.parent
+OUT = ROOT / "benchmarks" / "results" / "asmp" / "recipe"
+SETUP = ROOT / "benchmarks" / "results" / "asmp" / "setup" / "estimation"
+LOGS = Path("logs/recipe")
+PASSIVE_10M = "logs/asmp/ppo/ASMP-Go1-Passive-v0_1"  # walked at 4.02M, trained to 10M (setup README)
+PASSIVE_CRITIC_10M = "logs/asmp_critic/ppo/ASMP-Go1-Passive-v0_1"
+CRITIC = (
+    "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 1024, 'eval_num_envs': 16, 'privileged_critic': True}}]"
+)
+ROBOT_MU = "friction_source:'robot'"
+
+
+@dataclass(frozen=True)
+class Trial:
+    name: str
+    env: str
+    partner: str  # the Passive-SE trial this one is compared with (itself for a Passive trial)
+    steps: int = 5_000_000
+    warm_start: str | None = PASSIVE_10M
+    env_kwargs: tuple[str, ...] = ()
+    params: tuple[str, ...] = ()
+    what: str = ""
+
+    @property
+    def log_folder(self) -> Path:
+        return LOGS / self.name
+
+    @property
+    def run_dir(self) -> Path:
+        """The newest run folder (a resumed trial goes on in ``<env>_2``, ...)."""
+        runs = sorted((self.log_folder / "ppo").glob(f"{self.env}_*"), key=lambda p: int(p.name.rsplit("_", 1)[1]))
+        return runs[-1] if runs else self.log_folder / "ppo" / f"{self.env}_1"
+
+    def command(self) -> list[str]:
+        cmd = ["-m", "zoo.train", "--algo", "ppo", "--env", self.env, "--seed", "0", "-n", str(self.steps)]
+        cmd += ["-f", str(self.log_folder), "--eval-freq", "-1", "--save-freq", "1000000"]
+        if self.warm_start:
+            cmd += ["--warm-start", self.warm_start]
+        if self.env_kwargs:
+            cmd += ["--env-kwargs", *self.env_kwargs]
+        if self.params:
+            cmd += ["-params", *self.params]
+        return cmd
+
+
+P, A = "ASMP-Go1-Passive-v0", "ASMP-Go1-Active-v0"
+TRIALS = {
+    t.name: t
+    for t in [
+        Trial("passive_robot", P, "passive_robot", env_kwargs=(ROBOT_MU,),
+              what="Passive-SE 10M + 5M with one μ per robot"),
+        Trial("active_robot", A, "passive_robot", env_kwargs=(ROBOT_MU,),
+              what="Active-SE from Passive-SE 10M, 5M, one μ per robot, weight −0.3"),
+        Trial("active_robot_w1", A, "passive_robot", env_kwargs=(ROBOT_MU, "reward_scale:-1.0"),
+              what="as active_robot, weight −1"),
+        Trial("passive_tiles", P, "passive_tiles", what="Passive-SE 10M + 5M on tiles"),
+        Trial("active_tiles", A, "passive_tiles", what="Active-SE from Passive-SE 10M, 5M, tiles, weight −0.3"),
+        Trial("active_robot_w3", A, "passive_robot", env_kwargs=(ROBOT_MU, "reward_scale:-3.0"),
+              what="as active_robot, weight −3"),
+        Trial("passive_critic_robot", P, "passive_critic_robot", warm_start=PASSIVE_CRITIC_10M,
+              env_kwargs=(ROBOT_MU,), params=(CRITIC,), what="privileged critic: Passive-SE 10M + 5M, one μ per robot"),
+        Trial("active_critic_robot", A, "passive_critic_robot", warm_start=PASSIVE_CRITIC_10M,
+              env_kwargs=(ROBOT_MU,), params=(CRITIC,),
+              what="privileged critic: Active-SE from Passive-SE 10M, 5M, one μ per robot, weight −0.3"),
+    ]
+}  # fmt: skip
+# The from-scratch runs of the setup issue, 10M steps each, tiles, weight −0.3 (label -> partner).
+SETUP_ROWS = {
+    "active": ("passive", "Active-SE from scratch, 10M, tiles, weight −0.3"),
+    "active_critic": ("passive_critic", "privileged critic, Active-SE from scratch, 10M, tiles"),
+    "active_history": ("passive", "policy sees 30 observations, Active-SE from scratch, 10M, tiles (did not walk)"),
+}
+
+
+def _trials_log() -> dict:
+    path = OUT / "trials.json"
+    return json.loads(path.read_text()) if path.is_file() else {}
+
+
+def train(trial: Trial) -> None:
+    final = trial.run_dir / f"{trial.env}.zip"
+    if final.is_file():
+        print(f"{trial.name}: trained ({final})")
+        return
+    cmd = trial.command()
+    ckpt = latest_checkpoint(trial.run_dir) if trial.run_dir.is_dir() else None
+    if ckpt is not None:  # go on from the checkpoint in a new run folder; the lr schedule restarts
+        done = int(ckpt.stem.split("_")[2])
+        cmd = [c for c in cmd if c not in ("--warm-start", trial.warm_start)]
+        cmd[cmd.index("-n") + 1] = str(trial.steps - done)
+        cmd += ["-i", str(ckpt)]
+        print(f"{trial.name}: resuming from {ckpt}")
+    print(f"{trial.name}: {' '.join(['python', *cmd])}", flush=True)
+    t0 = time.time()
+    subprocess.run([sys.executable, *cmd], cwd=ROOT, check=True)
+    log = _trials_log()
+    entry = log.get(trial.name, {"train_minutes": 0.0})
+    entry.update(
+        command="python " + " ".join(trial.command()), steps=trial.steps, run=str(trial.run_dir), what=trial.what
+    )
+    entry["train_minutes"] = entry.get("train_minutes", 0.0) + (time.time() - t0) / 60
+    log[trial.name] = entry
+    OUT.mkdir(parents=True, exist_ok=True)
+    (OUT / "trials.json").write_text(json.dumps(log, indent=1) + "\n")
+
+
+def evaluate(trial: Trial) -> None:
+    cmd = ["-m", "zoo.evaluate_estimation", str(trial.run_dir), "--labels", trial.name]
+    cmd += ["--out", str(OUT / "estimation")]
+    subprocess.run([sys.executable, *cmd], cwd=ROOT, check=True)
+
+
+def _row(name: str, label: str, partner: str, what: str, folder: Path, steps: str, minutes: str) -> str | None:
+    path, ref_path = folder / f"{label}.json", folder / f"{partner}.json"
+    if not path.is_file() or not ref_path.is_file():
+        return None
+    r, ref = json.loads(path.read_text()), json.loads(ref_path.read_text())
+    g, rg = r["on_policy"]["grid"], ref["on_policy"]["grid"]
+    on = g["friction_loss"] / rg["friction_loss"]
+    refit = r["refit"]["grid"]["friction_loss"] / ref["refit"]["grid"]["friction_loss"]
+    cells = [
+        f"`{name}`", what, partner, steps, minutes,
+        f"{on:.2f} ({g['friction_loss']:.3f})", f"{refit:.2f} ({r['refit']['grid']['friction_loss']:.3f})",
+        f"{g['spearman_mu']:.2f} / {r['refit']['grid']['spearman_mu']:.2f}",
+        f"{g['mean_speed_error']:.3f}", f"{g['falls_at_mu_ge_0.5']} of {g['robots']}",
+        f"{g['torque_penalty'] / rg['torque_penalty']:.2f}",
+        f"{g['foot_slip_speed']:.3f} ({rg['foot_slip_speed']:.3f})",
+    ]  # fmt: skip
+    return "| " + " | ".join(cells) + " |"
+
+
+def table() -> str:
+    lines = [
+        "| trial | what | compared with | env steps | train min | friction loss on-policy, ratio (abs.) "
+        "| friction loss refit, ratio (abs.) | ρ(μ̂, μ) on-policy / refit | \\|vx − 1\\| (m/s) | falls μ ≥ 0.5 "
+        "| torque ratio | foot slip m/s (partner) |",
+        "|" + "---|" * 12,
+    ]
+    log = _trials_log()
+    for label, (partner, what) in SETUP_ROWS.items():
+        row = _row(f"setup/{label}", label, partner, what, SETUP, "10M", "see setup")
+        if row:
+            lines.append(row)
+    for t in TRIALS.values():
+        e = log.get(t.name, {})
+        steps = f"{t.steps / 1e6:g}M" + (" (+10M warm start)" if t.warm_start else "")
+        minutes = f"{e['train_minutes']:.0f}" if "train_minutes" in e else "–"
+        row = _row(t.name, t.name, t.partner, t.what, OUT / "estimation", steps, minutes)
+        if row:
+            lines.append(row)
+    return "\n".join(lines)
+
+
+def main(argv: list[str] | None = None) -> None:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("action", choices=["run", "table", "list"])
+    p.add_argument("trials", nargs="*")
+    args = p.parse_args(argv)
+    unknown = [t for t in args.trials if t not in TRIALS]
+    if unknown:
+        p.error(f"unknown trials {unknown}; known: {', '.join(TRIALS)}")
+    if args.action == "list":
+        for t in TRIALS.values():
+            print(f"{t.name}: {t.what}\n    python {' '.join(t.command())}")
+    elif args.action == "table":
+        print(table())
+    else:
+        for name in args.trials:
+            train(TRIALS[name])
+            evaluate(TRIALS[name])
+        print(table())
+
+
+if __name__ == "__main__":
+    main()
