@@ -283,3 +283,19 @@ def test_policy_history_observes_the_last_observations_through_an_autoreset():
     np.testing.assert_allclose(obs[:, :47], obs[:, 94:141])  # the fresh history of the reset robots
     with pytest.raises(ValueError, match="policy_history"):
         EstimationConfig("passive", policy_history=31)
+
+
+def test_estimator_callback_without_a_run_folder_writes_nothing_into_the_current_folder(tmp_path, monkeypatch):
+    from stable_baselines3 import PPO
+
+    from asmp_envs.estimation.training import EstimatorCallback
+
+    monkeypatch.chdir(tmp_path)
+    cfg = EstimationConfig("active", ("friction",), history_length=5)
+    env = EstimatorVecEnv(Go1SB3VecEnv(8, seed=0, tile_rows=4, tile_cols=4, episode_length_s=0.3), cfg, Estimator(5))
+    model = PPO("MlpPolicy", env, n_steps=8, batch_size=64, n_epochs=1, verbose=0, seed=0)
+    with pytest.warns(UserWarning, match="not written to disk; pass save_path"):
+        model.learn(128, callback=EstimatorCallback(updates_per_rollout=2, batch_size=16))
+    assert list(tmp_path.iterdir()) == []
+    model.learn(64, callback=EstimatorCallback(updates_per_rollout=2, batch_size=16, save_path=str(tmp_path / "run")))
+    assert (tmp_path / "run" / "estimator.pt").is_file()

@@ -200,3 +200,23 @@ def test_payload_mass_is_a_json_env_kwarg():
     obs, *_ = env.step(env.action_space.sample())
     assert obs.shape == env.observation_space.shape  # the robot's observation is unchanged by the box
     env.close()
+
+
+def test_mujoco_warnings_go_to_the_chosen_log_file(tmp_path, monkeypatch):
+    from asmp_envs.sim import set_mujoco_log_file
+
+    previous = mujoco.MjLogConfig.get().logfile
+    monkeypatch.chdir(tmp_path)
+    try:
+        set_mujoco_log_file(tmp_path / "run" / "MUJOCO_LOG.TXT")
+        (tmp_path / "run").mkdir()
+        m = mujoco.MjModel.from_xml_string(
+            "<mujoco><worldbody><body><freejoint/><geom size='.1'/></body></worldbody></mujoco>"
+        )
+        d = mujoco.MjData(m)
+        d.qpos[0] = np.nan
+        mujoco.mj_step(m, d)
+    finally:
+        set_mujoco_log_file(previous)
+    assert "unstable" in (tmp_path / "run" / "MUJOCO_LOG.TXT").read_text()
+    assert not (tmp_path / "MUJOCO_LOG.TXT").exists()

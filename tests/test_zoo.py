@@ -58,6 +58,8 @@ def test_each_variant_trains_through_the_cli(tmp_path, env_id):
 
 def test_active_run_folder(active_run):
     env_id = "ASMP-Go1-Active-v0"
+    # nothing stray in the folder the training ran in (estimator.pt, MUJOCO_LOG.TXT): only -f's folder
+    assert [p.name for p in active_run.parents[2].iterdir()] == ["logs"]
     for name in (f"{env_id}.zip", "estimator.pt", f"{env_id}/vecnormalize.pkl", f"{env_id}/config.yml"):
         assert (active_run / name).is_file(), name
     ckpts = sorted(active_run.glob("rl_model_*_steps.zip"))

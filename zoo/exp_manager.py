@@ -18,6 +18,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecNormalize, unwrap_vec_no
 from asmp_envs.agents import load_agent, normalization_path
 from asmp_envs.estimation.estimator import check_compatible
 from asmp_envs.estimation.training import EstimatorCallback, find_estimator_env, has_estimator_env
+from asmp_envs.sim import set_mujoco_log_file
 
 HOOK = "zoo.hooks.batched_env"
 
@@ -56,10 +57,11 @@ class ASMPExperimentManager(ExperimentManager):
     warm_start: str | None = None  # a run folder whose policy, normalisation and estimator start this run
 
     def setup_experiment(self):
+        Path(self.save_path).mkdir(parents=True, exist_ok=True)
+        set_mujoco_log_file(Path(self.save_path) / "MUJOCO_LOG.TXT")  # not the current folder
         result = super().setup_experiment()
         if result is not None and self.warm_start is not None:
             report = warm_start(result[0], self.warm_start)
-            Path(self.save_path).mkdir(parents=True, exist_ok=True)
             (Path(self.save_path) / "warm_start.json").write_text(json.dumps(report, indent=2) + "\n")
             print("Warm start: " + report["summary"])
         return result

@@ -118,9 +118,10 @@ class Go1Env(gym.Env):
     world's edge, with a uniform yaw, the default pose plus U(±0.05) rad joint noise, 1 cm above
     the tallest point its tile can have, at rest. Every reset draws, from the robot's generator:
     μ for every tile (U(``friction_range``); one U(``friction_range``) for all of the robot's tiles
-    with ``friction_source="robot"``; or the tile type's μ with ``friction_source="type"``), an added trunk mass U(``added_mass_range``), a motor strength
-    U(``motor_strength_range``) that scales Kp, Kd and the torque limits, a gait phase U(0, 1) and
-    a command (U over ``command_*_range``, resampled every ``command_resample_s``).
+    with ``friction_source="robot"``; or the tile type's μ with ``friction_source="type"``), an
+    added trunk mass U(``added_mass_range``), a motor strength U(``motor_strength_range``) that
+    scales Kp, Kd and the torque limits, a gait phase U(0, 1) and a command (U over
+    ``command_*_range``, resampled every ``command_resample_s``).
     ``reset(options=...)`` takes ``tile_friction`` (scalar or grid of μ), ``tile_types`` (grid of
     type names), ``spawn_xy``, ``spawn_yaw`` and ``command``.
 
@@ -157,7 +158,7 @@ class Go1Env(gym.Env):
     | argument | default | meaning |
     |----------|---------|---------|
     | friction_range | (0.25, 3.0) | μ range per tile (> 0) |
-    | friction_source | "uniform" | "uniform" (per tile), "robot" (one μ per robot and episode) or "type" (the tile type's μ) |
+    | friction_source | "uniform" | "uniform" (per tile), "robot" (one μ per robot, episode) or "type" |
     | roughness_levels | None / id | bank of roughness amplitudes (m); None is flat |
     | tile_layout | None | grid of type names: ice 0.25, gravel 1.17, brick 2.08, grass 3.0, pavement 1.6, dirt 0.8 |
     | tile_roughness | None | grid of roughness values (m) |

@@ -13,6 +13,7 @@ from __future__ import annotations
 import glob
 import os
 import re
+import warnings
 import zipfile
 from pathlib import Path
 from typing import Any
@@ -232,14 +233,14 @@ def find_estimator_env(env: VecEnv) -> EstimatorVecEnv:
     return env
 
 
-def run_folder(env: VecEnv) -> str:
-    """Where the env's monitor writes (rl-zoo3's run folder, via zoo.hooks), else the cwd."""
+def run_folder(env: VecEnv) -> str | None:
+    """Where the env's monitor writes (rl-zoo3's run folder, via zoo.hooks), else None."""
     while True:
         writer = getattr(env, "results_writer", None)
         if writer is not None:
-            return os.path.dirname(writer.file_handler.name)
+            return os.path.dirname(writer.file_handler.name) or "."
         if not isinstance(env, VecEnvWrapper):
-            return "."
+            return None
         env = env.venv
 
 
@@ -294,6 +295,12 @@ class EstimatorCallback(BaseCallback):
         env.recorder = self.trainer
         if self.save_path is None:
             self.save_path = run_folder(self.training_env)
+        if self.save_path is None:  # never the current folder: a stray estimator.pt helps nobody
+            warnings.warn(
+                "EstimatorCallback: no save_path and no run folder (no Monitor in the env): the estimator "
+                "is trained but not written to disk; pass save_path to keep it",
+                stacklevel=2,
+            )
         if self.resume_from:
             path = estimator_checkpoint_for(self.resume_from)
             ckpt = load_checkpoint(path)
@@ -308,7 +315,7 @@ class EstimatorCallback(BaseCallback):
             if key.startswith("reward_") or key == "estimation_error":
                 self._term_sums[key] = self._term_sums.get(key, 0.0) + float(np.mean(value))
         self._term_count += 1
-        if self.save_freq > 0 and self.n_calls % self.save_freq == 0:
+        if self.save_path is not None and self.save_freq > 0 and self.n_calls % self.save_freq == 0:
             self.save(Path(self.save_path) / f"estimator_{self.num_timesteps}_steps.pt")
         return True
 
@@ -325,7 +332,8 @@ class EstimatorCallback(BaseCallback):
         self._term_sums, self._term_count = {}, 0
 
     def _on_training_end(self) -> None:
-        self.save(Path(self.save_path) / ESTIMATOR_FILE)
+        if self.save_path is not None:
+            self.save(Path(self.save_path) / ESTIMATOR_FILE)
 
     def save(self, path: Path) -> None:
         env = self.env
