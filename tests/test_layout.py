@@ -1,8 +1,14 @@
 """The layout's promise: what lies below the zoo imports without it."""
 
+import configparser
+import re
 import subprocess
 import sys
 from pathlib import Path
+
+import pytest
+
+from asmp_envs.extras import require
 
 ROOT = Path(__file__).resolve().parent.parent
 
@@ -14,3 +20,31 @@ def test_agent_loading_needs_neither_the_zoo_nor_rl_zoo3():
     proc = subprocess.run([sys.executable, "-c", code], cwd=ROOT, capture_output=True, text=True, timeout=120)
     assert proc.returncode == 0, proc.stderr
     assert proc.stdout.strip() == "PPO"
+
+
+def _setup_cfg() -> configparser.ConfigParser:
+    cfg = configparser.ConfigParser()
+    cfg.read(ROOT / "setup.cfg")
+    return cfg
+
+
+def test_plain_install_has_the_project_package_list_and_what_zoo_train_imports():
+    cfg = _setup_cfg()
+    lines = [s.strip() for s in cfg["options"]["install_requires"].splitlines()]
+    names = {re.split(r"[<>=\[ ]", s)[0].lower().replace("_", "-") for s in lines if s and not s.startswith("#")}
+    project = {"gymnasium", "stable-baselines3", "mujoco", "dm-control", "torch", "numpy", "opencv-python-headless",
+               "tensorboard"}  # fmt: skip
+    assert project <= names, project - names
+    assert {"rl-zoo3", "sb3-contrib", "pyyaml", "matplotlib"} <= names  # zoo.train and its figures
+
+
+def test_a_missing_optional_part_names_its_extra():
+    assert require("json", "planning").dumps([1]) == "[1]"
+    with pytest.raises(ImportError, match=r"pip install 'asmp-gym\[planning\]'"):
+        require("no_such_module_for_asmp", "planning", "cost curves")
+    # and every extra named in the code exists in setup.cfg
+    extras = set(_setup_cfg()["options.extras_require"])
+    used = set()
+    for path in [*ROOT.glob("asmp_envs/**/*.py"), *ROOT.glob("zoo/*.py")]:
+        used |= set(re.findall(r"require\(\s*\"[\w.]+\",\s*\"(\w+)\"", path.read_text()))
+    assert used and used <= extras, used - extras

@@ -21,6 +21,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+from asmp_envs.extras import require
+
 try:
     import numba
 except ImportError:  # pragma: no cover - the error names the extra
@@ -205,7 +207,7 @@ def path_cost(cost: np.ndarray, cells: np.ndarray, resolution: float = 1.0) -> f
 
 def dijkstra_reference(cost: np.ndarray, start, goal, resolution: float = 1.0) -> float:
     """The optimal cost by scipy's Dijkstra over the same graph (an independent check; slow)."""
-    from scipy.sparse import coo_matrix
+    coo_matrix = require("scipy.sparse", "planning", "the Dijkstra reference").coo_matrix
     from scipy.sparse.csgraph import dijkstra
 
     cost = check_cost_grid(cost)

@@ -28,6 +28,8 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
+from asmp_envs.extras import require
+
 DEFAULT_AGENT = Path(__file__).resolve().parents[2] / "trained_agents" / "ppo" / "ASMP-Go1-Passive-v0_1"
 FRICTIONS = tuple(float(m) for m in np.round(np.arange(0.25, 3.01, 0.25), 2))
 TASKS = {"free": 0.0, "drag": 1.0}  # task name -> payload mass (kg)
@@ -114,7 +116,7 @@ class CostFunction:
     payload_mass: float = 0.0
 
     def __post_init__(self) -> None:
-        from scipy.interpolate import PchipInterpolator
+        PchipInterpolator = require("scipy.interpolate", "planning", "cost curves").PchipInterpolator
 
         self.mu = np.asarray(self.mu, dtype=float)
         self.speed = np.asarray(self.speed, dtype=float)
