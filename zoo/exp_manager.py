@@ -10,11 +10,13 @@ import re
 from pathlib import Path
 from typing import Any
 
+import rl_zoo3.exp_manager
 from rl_zoo3.exp_manager import ExperimentManager
 from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.callbacks import CheckpointCallback
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize, unwrap_vec_normalize
 
+import zoo.hooks
 from asmp_envs.agents import load_agent, normalization_path
 from asmp_envs.estimation.estimator import check_compatible
 from asmp_envs.estimation.training import EstimatorCallback, find_estimator_env, has_estimator_env
@@ -45,7 +47,8 @@ def hook_num_envs(wrappers: Any) -> int | None:
 class ASMPExperimentManager(ExperimentManager):
     """Differences from rl-zoo3's manager, all because one VecEnv holds many robots:
 
-    * ``--save-freq`` / ``--eval-freq`` are divided by the batched robot count, not ``n_envs``;
+    * ``--save-freq`` / ``--eval-freq`` (and ``-optimize``'s evaluations) are divided by the
+      batched robot count, not ``n_envs``;
     * checkpoints also save ``VecNormalize`` statistics and the estimator;
     * ``-i`` continues the step count (rl-zoo3 restarts it at 0), restores the estimator and its
       optimiser, and the checkpoint's own normalisation statistics;
@@ -94,6 +97,30 @@ class ASMPExperimentManager(ExperimentManager):
                 if self.continue_training:
                     cb.resume_from = self.trained_agent
 
+    def create_envs(self, n_envs: int, eval_env: bool = False, no_log: bool = False) -> VecEnv:
+        zoo.hooks.creating_eval_env = eval_env  # the hook sizes the batched env by it
+        try:
+            return super().create_envs(n_envs, eval_env=eval_env, no_log=no_log)
+        finally:
+            zoo.hooks.creating_eval_env = None
+
+    def objective(self, trial) -> float:
+        # rl-zoo3 evaluates a trial every n_timesteps / n_evaluations / n_envs callback calls; one
+        # call steps every batched robot, so divide by the robot count too (as --eval-freq is).
+        # Its PPO sampler is sized for a few envs (rollouts of up to 4096 steps each): on the
+        # batched env PPO samples from sample_batched_ppo_params instead.
+        n_evaluations = self.n_evaluations
+        sampler = rl_zoo3.exp_manager.HYPERPARAMS_SAMPLER.get("ppo")
+        if self.batched_num_envs:
+            self.n_evaluations = n_evaluations * self.batched_num_envs
+            robots = self.batched_num_envs
+            rl_zoo3.exp_manager.HYPERPARAMS_SAMPLER["ppo"] = lambda t, *_: sample_batched_ppo_params(t, robots)
+        try:
+            return super().objective(trial)
+        finally:
+            self.n_evaluations = n_evaluations
+            rl_zoo3.exp_manager.HYPERPARAMS_SAMPLER["ppo"] = sampler
+
     def _maybe_normalize(self, env: VecEnv, eval_env: bool) -> VecEnv:
         m = re.match(r"rl_model_(\d+)_steps\.zip$", os.path.basename(self.trained_agent or ""))
         if m:
@@ -119,6 +146,24 @@ class ASMPExperimentManager(ExperimentManager):
             super().learn(model)
         finally:
             cls.learn = original
+
+
+def sample_batched_ppo_params(trial, robots: int) -> dict[str, Any]:
+    """PPO's search space on the batched env: walk-these-ways' range of short rollouts over many
+    robots, minibatches as fractions of a rollout; the networks stay the config's (the paper's)."""
+    n_steps = trial.suggest_categorical("n_steps", [16, 21, 32, 48])
+    n_minibatches = trial.suggest_categorical("n_minibatches", [2, 4, 8])
+    trial.set_user_attr("batch_size", n_steps * robots // n_minibatches)
+    return {
+        "n_steps": n_steps,
+        "batch_size": max(n_steps * robots // n_minibatches, 1),
+        "gamma": 1 - trial.suggest_float("one_minus_gamma", 0.003, 0.03, log=True),
+        "gae_lambda": 1 - trial.suggest_float("one_minus_gae_lambda", 0.02, 0.1, log=True),
+        "learning_rate": trial.suggest_float("learning_rate", 1e-4, 3e-3, log=True),
+        "ent_coef": trial.suggest_float("ent_coef", 1e-4, 0.02, log=True),
+        "clip_range": trial.suggest_categorical("clip_range", [0.1, 0.2, 0.3]),
+        "n_epochs": trial.suggest_categorical("n_epochs", [3, 5, 10]),
+    }
 
 
 def warm_start(model: BaseAlgorithm, run_dir: str | Path) -> dict[str, Any]:

@@ -24,6 +24,10 @@ EVAL_SEED_OFFSET = 1_000_000  # evaluation robots never share a seed with traini
 # One estimator per (env id, kwargs) in this process: the evaluation env made by rl-zoo3 before
 # the training env must score the estimator that training updates, not a copy.
 _SHARED_ESTIMATORS: dict[str, Estimator] = {}
+# Set by the experiment manager while rl-zoo3 builds an env: True for an evaluation env. Without
+# it (rl-zoo3's own train script) an env without a monitor file is taken for the evaluation env,
+# which is wrong for -optimize's training envs (they are built without one).
+creating_eval_env: bool | None = None
 
 
 def _monitor_path(venv: DummyVecEnv) -> str | None:
@@ -60,7 +64,7 @@ def batched_env(
     est_kwargs, task_kwargs = split_kwargs(kwargs)
     estimator_path = kwargs.get("estimator_path")
     monitor = _monitor_path(venv)
-    is_eval = monitor is None
+    is_eval = monitor is None if creating_eval_env is None else creating_eval_env
     seeds = getattr(venv, "_seeds", [None])
     base_seed = seeds[0] if seeds and seeds[0] is not None else None
     seed = base_seed + EVAL_SEED_OFFSET if is_eval and base_seed is not None else base_seed
