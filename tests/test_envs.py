@@ -350,3 +350,77 @@ def test_cameras_render_and_the_overhead_camera_moves():
     moved = renderer.render(0, "overhead")
     assert np.abs(moved.astype(int) - views["overhead"].astype(int)).mean() > 5
     env.close()
+
+
+@pytest.mark.parametrize(
+    "env_id,kwargs",
+    [("Go1Terrain-v0", {}), ("ASMP-Go1-Active-v0", {}), ("Go1Friction-v0", {"payload_mass": 2.0})],
+)
+def test_copies_and_pickles_continue_exactly_and_independently(env_id, kwargs):
+    import copy
+    import pickle
+
+    env = gym.make(env_id, **SMALL, **kwargs)
+    env.reset(seed=3)
+    a = np.full(12, 0.1, np.float32)
+    for _ in range(5):
+        env.step(a)
+    for clone in (copy.deepcopy(env), pickle.loads(pickle.dumps(env))):
+        original = [env.step(a) for _ in range(15)]
+        copied = [clone.step(a) for _ in range(15)]
+        for (o1, r1, t1, u1, i1), (o2, r2, t2, u2, i2) in zip(original, copied, strict=True):
+            np.testing.assert_array_equal(o1, o2)
+            assert (r1, t1, u1) == (r2, t2, u2) and i1["terrain_friction"] == i2["terrain_friction"]
+        clone.close()
+        env.reset(seed=3)
+        for _ in range(5):
+            env.step(a)
+    env.close()
+
+
+def test_generic_gymnasium_and_sb3_clients():
+    from gymnasium.wrappers import (
+        ClipAction,
+        FrameStackObservation,
+        NormalizeObservation,
+        RecordEpisodeStatistics,
+        RescaleAction,
+    )
+    from stable_baselines3.common.env_util import make_vec_env
+    from stable_baselines3.common.vec_env import SubprocVecEnv
+
+    env = gym.make("ASMP-Go1-Active-v0", render_mode="rgb_array", **SMALL)
+    wrapped = ClipAction(
+        RescaleAction(NormalizeObservation(FrameStackObservation(RecordEpisodeStatistics(env), 3)), -2.0, 2.0)
+    )
+    obs, _ = wrapped.reset(seed=0)
+    assert obs.shape == (3, 52)
+    wrapped.action_space.seed(0)
+    for _ in range(3):
+        wrapped.step(wrapped.action_space.sample())
+    assert env.render().shape == (480, 640, 3) and copy_render_shape(env) == (480, 640, 3)
+    o1, _ = env.reset(seed=9)
+    o2, _ = env.reset(seed=9)
+    np.testing.assert_array_equal(o1, o2)  # seeding repeats
+    for _ in range(2):
+        wrapped.close()  # repeated close is harmless
+    vec = gym.make_vec("Go1Friction-v0", num_envs=2, vectorization_mode="async", **SMALL)
+    vec.reset(seed=0)
+    vec.step(vec.action_space.sample())
+    vec.close()
+    vec.close()
+    # a fresh subprocess has not imported asmp_envs: Gymnasium's "module:id" form imports it
+    sb3 = make_vec_env("asmp_envs:Go1Friction-v0", n_envs=2, seed=0, vec_env_cls=SubprocVecEnv, env_kwargs=SMALL)
+    sb3.reset()
+    sb3.step(np.zeros((2, 12), np.float32))
+    sb3.close()
+
+
+def copy_render_shape(env) -> tuple:
+    import copy
+
+    clone = copy.deepcopy(env)  # the copy makes its own OpenGL context on its first render
+    try:
+        return clone.render().shape
+    finally:
+        clone.close()

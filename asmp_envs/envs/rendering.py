@@ -49,6 +49,10 @@ class SceneRenderer:
         self._renderer.update_scene(self._data, camera=camera or self.camera)
         return self._renderer.render()
 
+    def __getstate__(self) -> dict:
+        # an OpenGL context cannot be copied: a copy makes its own on its first render
+        return {**self.__dict__, "_renderer": None, "_data": None}
+
     def close(self) -> None:
         if self._renderer is not None:
             self._renderer.close()

@@ -9,6 +9,7 @@ of it, ``Go1VectorEnv`` and ``Go1SB3VecEnv`` the N > 1 views. The env docstring
 from __future__ import annotations
 
 import math
+from typing import Any
 
 import mujoco
 import mujoco.batch
@@ -176,6 +177,41 @@ class Go1TerrainTask:
         self.fixed_command = np.full((n, 3), np.nan)  # NaN: sampled; set_command pins a robot's
         if cfg.command is not None:
             self.fixed_command[:] = cfg.command
+
+    # ------------------------------------------------------------------ copies and pickling
+    # The batch is a C++ object: a copy rebuilds the world and the batch from the config (both
+    # deterministic in it) and restores every simulation's full MuJoCo state, the per-robot model
+    # values and the task's own arrays and generators, so that the copy steps exactly as the
+    # original would (tested).
+    _REBUILT = ("world", "scene", "model", "batch")
+
+    def __getstate__(self) -> dict[str, Any]:
+        b = self.batch
+        state = {k: v for k, v in self.__dict__.items() if k not in self._REBUILT}
+        state["_mj_state"] = {name: b.bind(name).copy() for name in mujoco.batch._STATE_FIELDS}
+        state["_mj_model"] = {name: b.expanded(name).copy() for name in mujoco.batch.MODEL_FIELDS
+                              if b.expanded(name) is not None}  # fmt: skip
+        return state
+
+    def __setstate__(self, state: dict[str, Any]) -> None:
+        state = dict(state)
+        mj_state, mj_model = state.pop("_mj_state"), state.pop("_mj_model")
+        Go1TerrainTask.__init__(self, state["num_robots"], state["cfg"])
+        b = self.batch
+        for key, value in state.items():
+            current = self.__dict__.get(key)
+            if isinstance(current, np.ndarray) and not current.flags.writeable:
+                continue  # an output of the batch (sensordata...): forward() below recomputes it
+            if isinstance(current, np.ndarray) and current.base is not None and current.shape == np.shape(value):
+                current[...] = value  # a live view into the batch: write through it
+            else:
+                self.__dict__[key] = value
+        for name, value in mj_model.items():
+            b.expand(name)[...] = value
+        b.set_const()
+        for name, value in mj_state.items():
+            b.bind(name)[...] = value
+        b.forward()
 
     # ------------------------------------------------------------------ reset
     def seed(self, ids: np.ndarray, rngs: list[np.random.Generator]) -> None:
