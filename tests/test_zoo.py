@@ -290,6 +290,10 @@ def test_train_defaults_and_explicit_flags_win():
     assert argv[argv.index("--algo") + 1] == "ppo"
     assert argv[argv.index("--gym-packages") + 1] == "asmp_envs"
     assert argv[argv.index("-conf") + 1].endswith("hyperparams/ppo.yml") and "-P" in argv
+    assert argv[argv.index("--eval-freq") + 1] == "2000000" and argv[argv.index("--save-freq") + 1] == "1000000"
+    argv = build_argv(["--eval-freq", "-1", "--save-freq=5"])
+    assert argv.count("--eval-freq") == 1 and argv[argv.index("--eval-freq") + 1] == "-1"
+    assert "--save-freq=5" in argv and "--save-freq" not in argv
     argv = build_argv(["--env", "ASMP-Go1-Passive-v0", "-conf", "x.yml"])
     assert argv.count("--env") == 1 and argv[argv.index("--env") + 1] == "ASMP-Go1-Passive-v0"
     assert argv.count("-conf") == 1

@@ -29,6 +29,8 @@ from asmp_envs.estimation.training import latest_checkpoint
 from zoo.exp_manager import ASMPExperimentManager
 
 DEFAULT_ENV = "ASMP-Go1-Active-v0"
+DEFAULT_EVAL_FREQ = 2_000_000  # env steps (all robots)
+DEFAULT_SAVE_FREQ = 1_000_000
 HYPERPARAMS = Path(__file__).resolve().parent.parent / "hyperparams"
 
 
@@ -101,6 +103,13 @@ def build_argv(argv: list[str]) -> list[str]:
         argv += ["-conf", str(conf)]
     if not _has(argv, "-P", "--progress"):
         argv += ["-P"]
+    # rl-zoo3's defaults (evaluate 5 episodes every 25k steps, no checkpoints) cost half the
+    # throughput on the batched env: evaluate every 2M steps, checkpoint every 1M for --resume
+    # (benchmarks/results/train_defaults_cost.json measures what they cost).
+    if not _has(argv, "--eval-freq"):
+        argv += ["--eval-freq", str(DEFAULT_EVAL_FREQ)]
+    if not _has(argv, "--save-freq"):
+        argv += ["--save-freq", str(DEFAULT_SAVE_FREQ)]
     return argv
 
 
