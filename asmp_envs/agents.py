@@ -157,5 +157,26 @@ def load_agent(run_dir: str | Path, which: str = "final", device: str = "cpu") -
 
 
 def predict(agent: Agent, obs: np.ndarray) -> np.ndarray:
+    """Deterministic actions of a feed-forward agent (a recurrent one needs an ``Actor``)."""
     actions, _ = agent.model.predict(obs, deterministic=True)
     return actions
+
+
+class Actor:
+    """Deterministic actions for a batch of robots, call after call; a recurrent policy's
+    (RecurrentPPO's) hidden state is carried between calls and cleared where an episode ended
+    (``episodes_ended(dones)`` after each env step). Feed-forward policies ignore the state."""
+
+    def __init__(self, model: BaseAlgorithm) -> None:
+        self.model = model
+        self._state = None
+        self._start: np.ndarray | None = None
+
+    def __call__(self, obs: np.ndarray) -> np.ndarray:
+        start = np.ones(len(obs), dtype=bool) if self._start is None else self._start
+        actions, self._state = self.model.predict(obs, state=self._state, episode_start=start, deterministic=True)
+        self._start = np.zeros(len(obs), dtype=bool)
+        return actions
+
+    def episodes_ended(self, dones: np.ndarray) -> None:
+        self._start = np.asarray(dones, dtype=bool).copy()

@@ -34,7 +34,8 @@ ROUGHNESS_BINS = np.array([0.0, 0.005, 0.015, 0.025, 0.035, 0.0451])
 def evaluate_tracking(
     policy, env: VecEnv, seconds: float = 20.0, odometry_seconds: float = 10.0, show_progress: bool = True
 ) -> dict[str, Any]:
-    """Run ``policy(obs) -> actions`` for one episode of every robot of ``env``.
+    """Run ``policy(obs) -> actions`` (an ``asmp_envs.agents.Actor``, or any callable) for one
+    episode of every robot of ``env``.
 
     The env must be built with a fixed ``command`` and ``episode_length_s >= seconds``. Metrics
     count each robot until its episode ends (a fall ends it); estimates are scored once the
@@ -64,6 +65,8 @@ def evaluate_tracking(
     for t in iterator:
         actions = policy(obs)
         obs, reward, dones, _ = env.step(actions)
+        if hasattr(policy, "episodes_ended"):  # a recurrent policy's state restarts with the episode
+            policy.episodes_ended(dones)
         info = base.last_info
         cmd = info["command"]
         v = info["base_lin_vel"]
@@ -171,7 +174,7 @@ def plot(results: dict[str, Any], out_dir: Path) -> list[Path]:
 
 
 def main(argv: list[str] | None = None) -> None:
-    from asmp_envs.agents import load_agent, predict
+    from asmp_envs.agents import Actor, load_agent
 
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("run_dir", type=Path)
@@ -194,7 +197,7 @@ def main(argv: list[str] | None = None) -> None:
     t0 = time.time()
     for vx in args.commands:
         env = agent.make_env(args.num_envs, args.seed, command=(vx, 0.0, 0.0), **overrides)
-        runs.append(evaluate_tracking(lambda o: predict(agent, o), env, seconds=args.seconds))
+        runs.append(evaluate_tracking(Actor(agent.model), env, seconds=args.seconds))
         env.close()
         print(f"vx {vx}: speed error {runs[-1]['mean_speed_error']:.3f} m/s, survival {runs[-1]['survival']:.2f}")
     results = {
