@@ -1,10 +1,10 @@
 """Does the policy walk yet? A training callback that checks it on held-out robots, on a clock.
 
-Every ``check_every`` env steps (and when the training wall-clock passes ``max_minutes``), 64
-held-out robots (held-out world and seeds, μ in [0.5, 3.0], command vx = 1.0 m/s, 20 s
-episodes) run the current policy. "Walks" means a mean forward-speed error under 0.2 m/s and no
-fall. The check's own time is excluded from the training wall-clock. Used by
-``benchmarks/time_to_walk.py`` and ``zoo.benchmark``.
+Every ``check_every`` env steps or ``check_every_minutes`` of training (and when the training
+wall-clock passes ``max_minutes``), 64 held-out robots (held-out world and seeds, μ in
+[0.5, 3.0], command vx = 1.0 m/s, 20 s episodes) run the current policy. "Walks" means a mean
+forward-speed error under 0.2 m/s and no fall. The check's own time is excluded from the
+training wall-clock. Used by ``benchmarks/time_to_walk.py`` and ``zoo.benchmark``.
 """
 
 from __future__ import annotations
@@ -45,8 +45,13 @@ class WalkCheck(BaseCallback):
         stop_when_walking: bool | None = None,
         env_id: str = "",
         command: str = "",
+        check_every_minutes: float | None = None,
+        seconds: float = 20.0,
     ) -> None:
         super().__init__()
+        self.check_every_s = None if check_every_minutes is None else 60 * check_every_minutes
+        self.next_check_s = self.check_every_s
+        self.seconds = seconds
         self.total_steps = total_steps
         self.stop_when_walking = total_steps is None if stop_when_walking is None else stop_when_walking
         self.check_every, self.max_s, self.out = check_every, 60 * max_minutes, Path(out)
@@ -77,13 +82,19 @@ class WalkCheck(BaseCallback):
             self._on_rollout_end()
         return not self.stop
 
+    def _due(self, train_s: float) -> bool:
+        by_time = self.next_check_s is not None and train_s >= self.next_check_s
+        return self.num_timesteps >= self.next_check or by_time or train_s > self.max_s
+
     def _on_rollout_end(self) -> None:
         if self.stop:
             return
         train_s = self.train_seconds()
-        if self.num_timesteps < self.next_check and train_s <= self.max_s:
+        if not self._due(train_s):
             return
         self.next_check = (self.num_timesteps // self.check_every + 1) * self.check_every
+        if self.check_every_s is not None:
+            self.next_check_s = (train_s // self.check_every_s + 1) * self.check_every_s
         t = time.time()
         row = self.check()
         self.eval_s += time.time() - t
@@ -107,7 +118,7 @@ class WalkCheck(BaseCallback):
         base = batched_base(train_env)
         env = Go1SB3VecEnv(
             num_envs=self.num_robots, seed=2_000_000, info_keys=(), command=(1.0, 0.0, 0.0),
-            friction_range=(0.5, 3.0), world_seed=1000, episode_length_s=20.0,
+            friction_range=(0.5, 3.0), world_seed=1000, episode_length_s=self.seconds,
             roughness_levels=base.config.roughness_levels,
         )  # fmt: skip
         est_env = find_estimator_env(train_env) if has_estimator_env(train_env) else None
@@ -117,7 +128,7 @@ class WalkCheck(BaseCallback):
         if norm is not None:
             env = VecNormalize(env, training=False, norm_reward=False, clip_obs=norm.clip_obs)
             env.obs_rms = norm.obs_rms
-        result = evaluate_tracking(Actor(self.model), env, seconds=20.0, show_progress=False)
+        result = evaluate_tracking(Actor(self.model), env, seconds=self.seconds, show_progress=False)
         env.close()
         row = {k: result[k] for k in ("mean_speed_error", "mean_xy_velocity_error", "falls", "survival", "num_robots")}
         if est_env is not None and est_env.recorder is not None:  # the estimator's held-out R² at its last fit

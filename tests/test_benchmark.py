@@ -1,0 +1,47 @@
+"""zoo.benchmark at a tiny size: runs, the resumed benchmark, the table; the bootstrap interval."""
+
+import json
+import os
+import subprocess
+import sys
+
+import numpy as np
+
+from tests.test_zoo import ROOT
+from zoo.benchmark import bootstrap_interval
+
+HOOK = "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 32, 'eval_num_envs': 4}}]"
+
+
+def test_bootstrap_interval_brackets_the_mean():
+    mean, lo, hi = bootstrap_interval([1.0, 2.0, 3.0, None, float("nan")])
+    assert mean == 2.0 and 1.0 <= lo < mean < hi <= 3.0
+    assert bootstrap_interval([5.0]) == (5.0, 5.0, 5.0)
+    assert np.isnan(bootstrap_interval([])[0])
+
+
+def _bench(tmp_path, algos):
+    env = {**os.environ, "MUJOCO_GL": "egl", "PYTHONPATH": str(ROOT)}
+    cmd = [sys.executable, "-m", "zoo.benchmark", "--algos", *algos, "--seeds", "0", "--env", "Go1Friction-v0",
+           "--minutes", "0.15", "--check-minutes", "0.08", "--check-robots", "4", "--check-seconds", "0.5",
+           "--out", str(tmp_path / "out"), "--log-folder", str(tmp_path / "logs"), "--",
+           "--env-kwargs", "tile_rows:6", "tile_cols:6", "episode_length_s:0.5",
+           "-params", HOOK, "n_steps:8"]  # fmt: skip
+    proc = subprocess.run(cmd, cwd=tmp_path, env=env, capture_output=True, text=True, timeout=400)
+    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
+    return proc
+
+
+def test_tiny_benchmark_writes_runs_table_and_figure_and_resumes(tmp_path):
+    _bench(tmp_path, ["ppo", "a2c"])
+    out = tmp_path / "out"
+    for algo in ("ppo", "a2c"):
+        run = json.loads((out / "runs" / f"{algo}_seed0.json").read_text())
+        assert run["steps"] > 0 and run["steps_per_s"] > 0 and np.isfinite(run["final_return"])
+        assert len(run["checks"]) >= 2 and run["train_minutes"] >= 0.15  # a check on the way and the last
+    table = json.loads((out / "benchmark.json").read_text())["table"]
+    assert set(table) == {"ppo", "a2c"} and (out / "benchmark.png").is_file()
+    assert "| ppo | 0 |" in (out / "benchmark.md").read_text()
+    # run again: both runs are kept, nothing is trained
+    proc = _bench(tmp_path, ["ppo", "a2c"])
+    assert proc.stdout.count("done, kept") == 2
