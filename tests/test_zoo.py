@@ -299,3 +299,28 @@ def test_train_defaults_and_explicit_flags_win():
     assert argv.count("-conf") == 1
     with pytest.raises(SystemExit, match="no hyperparameters"):
         build_argv(["--algo", "qrdqn"])
+
+
+ALGO_TINY = {  # what makes each config tiny; the rest is hyperparams/<algo>.yml as committed
+    "a2c": ["n_steps:8"],
+    "ppo_lstm": ["n_steps:8", "batch_size:64", "n_epochs:1"],
+    **{a: ["learning_starts:64", "batch_size:64", "gradient_steps:1"] for a in ("sac", "td3", "tqc", "crossq")},
+}
+
+
+@pytest.mark.parametrize("algo", list(ALGO_TINY))
+def test_other_algorithms_train_on_the_batched_env_and_load(algo, tmp_path):
+    from asmp_envs.agents import Actor, load_agent
+
+    hook = "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 16, 'eval_num_envs': 4}}]"
+    run(["--algo", algo, "--env", "ASMP-Go1-Active-v0", "-n", "512", "-f", "logs", "--eval-freq", "-1",
+         "--env-kwargs", "tile_rows:6", "tile_cols:6", "-params", hook, *ALGO_TINY[algo]], tmp_path)  # fmt: skip
+    run_dir = next((tmp_path / "logs" / algo).glob("ASMP-Go1-Active-v0_*"))
+    assert (run_dir / "estimator.pt").is_file()
+    agent = load_agent(run_dir)
+    env = agent.make_env(3, seed=0, tile_rows=6, tile_cols=6)
+    actor, obs = Actor(agent.model), env.reset()
+    for _ in range(3):
+        obs, _, dones, _ = env.step(actor(obs))
+        actor.episodes_ended(dones)
+    env.close()
