@@ -98,7 +98,7 @@ TRIALS = {
 SETUP_ROWS = {
     "active": ("passive", "Active-SE from scratch, 10M, tiles, weight −0.3"),
     "active_critic": ("passive_critic", "privileged critic, Active-SE from scratch, 10M, tiles"),
-    "active_history": ("passive", "policy sees 30 observations, Active-SE from scratch, 10M, tiles (did not walk)"),
+    "active_history": ("passive_history", "policy sees 30 observations, Active-SE from scratch, 10M, tiles"),
 }
 
 

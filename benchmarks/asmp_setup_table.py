@@ -21,6 +21,7 @@ RUNS = {  # label in estimation/summary.json -> time-to-walk file
     "passive_critic": SETUP / "passive_critic_ttw.json",
     "active_critic": SETUP / "active_critic_ttw.json",
     "passive_history": SETUP / "passive_history_ttw.json",
+    "active_history": SETUP / "active_history_ttw.json",
 }
 
 
