@@ -4,6 +4,7 @@ import json
 
 import numpy as np
 import pytest
+import torch
 
 from asmp_envs.vision.dataset import SEG_ROBOT, SEG_SKY, TraversalDataset
 
@@ -199,3 +200,26 @@ def test_vision_evaluation_runs_end_to_end_at_a_tiny_size(dataset, tmp_path):
         assert np.allclose(np.array(row["confusion"]["rows_true_cols_predicted"]).sum(1)[:1], 1.0)
     assert (tmp_path / "vision.json").is_file() and (tmp_path / "predictions_oracle.png").is_file()
     assert result["inference_images_per_s_320x240"] > 0
+
+
+def test_pretraining_without_labels_lowers_its_loss_and_the_evaluation_uses_the_file(dataset, tmp_path):
+    from asmp_envs.vision import evaluate
+    from asmp_envs.vision.model import ConvBackbone, load_backbone, load_model
+    from asmp_envs.vision.pretrain import main as pretrain_main
+
+    out = tmp_path / "bb.pt"
+    report = pretrain_main(["--out", str(out), "--world-seeds", "10", "12", "--per-world", "3", "--max-steps", "40",
+                            "--batch", "4", "--points", "16"])  # fmt: skip
+    assert report["frames"] == 6 and report["steps"] == 40
+    first, last = report["curve"][0]["loss"], np.mean([c["loss"] for c in report["curve"][-2:]])
+    assert last < 0.8 * first  # the contrastive task is being learned
+    bb = load_backbone(out)
+    assert isinstance(bb, ConvBackbone) and not any(p.requires_grad for p in bb.parameters())
+    assert not torch.equal(bb.c1.weight, ConvBackbone(seed=0).c1.weight)  # trained, not the random init
+    with pytest.raises(SystemExit):
+        pretrain_main(["--out", str(out), "--world-seeds", "0", "3"])  # the benchmarks' worlds are refused
+    result = evaluate.main(["--train", f"passive={dataset}", "--test", str(dataset), "--out", str(tmp_path / "ev"),
+                            "--epochs", "1", "--per-frame", "16", "--backbone", str(out)])  # fmt: skip
+    assert result["backbone"] == str(out)
+    model = load_model(tmp_path / "ev" / "model_oracle.pt")
+    assert torch.equal(model.backbone.c1.weight, bb.c1.weight)

@@ -29,7 +29,15 @@ from tqdm import tqdm
 
 from asmp_envs.vision.dataset import TraversalDataset
 from asmp_envs.vision.labels import dataset_world, frame_labels
-from asmp_envs.vision.model import ConvBackbone, FrictionModel, RGBBackbone, features_at, save_model, train_head
+from asmp_envs.vision.model import (
+    ConvBackbone,
+    FrictionModel,
+    RGBBackbone,
+    features_at,
+    load_backbone,
+    save_model,
+    train_head,
+)
 
 
 def gather(
@@ -198,16 +206,23 @@ def inference_speed(model: FrictionModel, size=(240, 320), repeats: int = 20) ->
     return repeats / (time.perf_counter() - t)
 
 
-def run(train_sets: dict[str, Path], test: Path, out: Path, per_frame: int = 256, epochs: int = 20) -> dict[str, Any]:
+def run(
+    train_sets: dict[str, Path], test: Path, out: Path, per_frame: int = 256, epochs: int = 20,
+    backbone: Path | None = None,
+) -> dict[str, Any]:  # fmt: skip
+    """``backbone``: a backbone file for the feature rows (default: ``ConvBackbone`` random weights, seed 0)."""
     torch.set_num_threads(2)
     first = TraversalDataset(next(iter(train_sets.values())))
     test_ds = TraversalDataset(test, camera=first.camera)
-    backbones = {"conv": ConvBackbone(seed=0).eval(), "rgb": RGBBackbone()}
+    conv = load_backbone(backbone) if backbone is not None else ConvBackbone(seed=0).eval()
+    backbones = {"conv": conv, "rgb": RGBBackbone()}
+    conv_name = str(backbone) if backbone is not None else "conv"
     from asmp_envs.sim.terrain import TERRAIN_TYPES
 
     type_mus = {name: TERRAIN_TYPES[name].friction for name in test_ds.manifest["world"]["types"]}
     views = overhead_views(test_ds)
     result: dict[str, Any] = {"train_sets": {k: str(v) for k, v in train_sets.items()}, "test_set": str(test)}
+    result["backbone"] = conv_name if backbone is not None else "ConvBackbone(seed=0), random weights"
     result["rows"] = {}
     heads: dict[str, tuple[str, Any]] = {}
     for i, (name, path) in enumerate(train_sets.items()):
@@ -234,7 +249,8 @@ def run(train_sets: dict[str, Path], test: Path, out: Path, per_frame: int = 256
         row["overhead_over_robot_view"] = row["overhead_rmse"] / row["rmse"]
         result["rows"][name] = row
         figure(model, test_ds, views, out / f"predictions_{name}.png", name)
-        save_model(out / f"model_{name}.pt", head, bb, note=f"head trained on {name} labels of {result['train_sets']}")
+        note = f"head trained on {name} labels of {result['train_sets']}"
+        save_model(out / f"model_{name}.pt", head, conv_name if bb == "conv" else bb, note=note)
     result["inference_images_per_s_320x240"] = inference_speed(FrictionModel(backbones["conv"], heads["oracle"][1]))
     return result
 
@@ -246,6 +262,7 @@ def main(argv: list[str] | None = None) -> dict:
     p.add_argument("--out", type=Path, default=Path("vision_evaluation"))
     p.add_argument("--per-frame", type=int, default=256, help="label pixels sampled per frame")
     p.add_argument("--epochs", type=int, default=20)
+    p.add_argument("--backbone", type=Path, default=None, help="a backbone file (default: random ConvBackbone)")
     args = p.parse_args(argv)
     sets = {}
     for item in args.train:
@@ -253,7 +270,7 @@ def main(argv: list[str] | None = None) -> dict:
             raise SystemExit(f"--train takes name=dataset_dir, got {item!r}")
         name, path = item.split("=", 1)
         sets[name] = Path(path)
-    result = run(sets, args.test, args.out, args.per_frame, args.epochs)
+    result = run(sets, args.test, args.out, args.per_frame, args.epochs, args.backbone)
     result["command"] = "python -m asmp_envs.vision.evaluate " + " ".join(sys.argv[1:] if argv is None else argv)
     (args.out / "vision.json").write_text(json.dumps(result, indent=2) + "\n")
     for name, row in result["rows"].items():
