@@ -131,6 +131,9 @@ class WalkCheck(BaseCallback):
         result = evaluate_tracking(Actor(self.model), env, seconds=self.seconds, show_progress=False)
         env.close()
         row = {k: result[k] for k in ("mean_speed_error", "mean_xy_velocity_error", "falls", "survival", "num_robots")}
+        if "estimator_metrics" in result:  # the estimate error on the check's robots (Figure 5's curves)
+            m = result["estimator_metrics"]
+            row.update(check_mse_friction=m["mse_friction"], check_mse_roughness=m["mse_roughness"])
         if est_env is not None and est_env.recorder is not None:  # the estimator's held-out R² at its last fit
             row.update({k: v for k, v in est_env.recorder.last_stats.items() if k.startswith("heldout_r2_")})
         return row
