@@ -61,3 +61,13 @@ def test_privileged_critic_agent_exports_the_actor_alone(tmp_path):
 def test_export_refuses_a_missing_run(tmp_path):
     with pytest.raises(SystemExit):
         export_main([str(tmp_path / "nope")])
+
+
+def test_export_refuses_policies_it_cannot_write_faithfully():
+    from types import SimpleNamespace
+
+    from zoo.export import OnnxPolicy
+
+    recurrent = type("RecurrentActorCriticPolicy", (), {})()
+    with pytest.raises(SystemExit, match="feed-forward actor-critic"):
+        OnnxPolicy(SimpleNamespace(model=SimpleNamespace(policy=recurrent)))

@@ -37,6 +37,7 @@ from asmp_envs.estimation.estimator import OUTPUT_NAMES, Estimator
 from asmp_envs.extras import require
 from asmp_envs.tasks.locomotion import OBS_LAYOUT
 
+EXPORTABLE_POLICIES = ("ActorCriticPolicy", "AsymmetricActorCriticPolicy")
 VECNORM_EPSILON = 1e-8  # VecNormalize's default, which the zoo's runs use
 
 
@@ -46,6 +47,11 @@ class OnnxPolicy(nn.Module):
     def __init__(self, agent: Agent) -> None:
         super().__init__()
         policy = agent.model.policy
+        if type(policy).__name__ not in EXPORTABLE_POLICIES:
+            raise SystemExit(
+                f"zoo.export writes feed-forward actor-critic policies ({', '.join(EXPORTABLE_POLICIES)}: PPO, A2C); "
+                f"this agent has a {type(policy).__name__}"
+            )
         width = policy.mlp_extractor.policy_net[0].in_features  # the actor's input (no privileged part)
         if agent.obs_rms is not None:
             mean, var = agent.obs_rms.mean[:width], agent.obs_rms.var[:width]
