@@ -61,6 +61,10 @@ def episode(run_dir: Path, mu: float, seconds: float, seed: int, size: tuple[int
     return out
 
 
+def _path(out: Path, suffix: str) -> Path:
+    return out.parent / (out.name + suffix)  # not with_suffix: "probing_mu1.5" keeps its ".5"
+
+
 def _label(frame: np.ndarray, text: str) -> np.ndarray:
     import cv2
 
@@ -96,7 +100,7 @@ def main(argv: list[str] | None = None) -> dict:
     args.out.parent.mkdir(parents=True, exist_ok=True)
     n = min(len(e["frames"]) for e in eps)
     fps = int(round(1 / (frame_every * eps[0]["dt"])))
-    with imageio.get_writer(args.out.with_suffix(".mp4"), fps=fps, codec="libx264", macro_block_size=8) as w:
+    with imageio.get_writer(_path(args.out, ".mp4"), fps=fps, codec="libx264", macro_block_size=8) as w:
         for i in range(n):
             row = [_label(e["frames"][i], lab) for e, lab in zip(eps, labels, strict=True)]
             w.append_data(np.concatenate(row, axis=1))
@@ -124,9 +128,9 @@ def main(argv: list[str] | None = None) -> dict:
     axes[-1].set_xlabel("time (s)")
     fig.suptitle(f"one episode on constant μ = {args.mu:g}, command vx = 1 m/s")
     fig.tight_layout()
-    fig.savefig(args.out.with_suffix(".png"), dpi=110)
+    fig.savefig(_path(args.out, ".png"), dpi=110)
     plt.close(fig)
-    args.out.with_suffix(".json").write_text(json.dumps(summary, indent=1) + "\n")
+    _path(args.out, ".json").write_text(json.dumps(summary, indent=1) + "\n")
     for lab, s in summary["agents"].items():
         print(f"{lab}: slip {s['mean_contact_slip']:.3f} m/s, Σ τ² {s['mean_torque_sq']:.0f}, vx {s['mean_vx']:.2f}")
     return summary
