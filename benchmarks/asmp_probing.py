@@ -5,7 +5,8 @@ and torque against time in one episode.
         logs/recipe/active_robot/ppo/ASMP-Go1-Active-v0_1 --labels Passive-SE Active-SE --mu 1.5 \\
         --out benchmarks/results/asmp/recipe/probing
 
-Each agent walks one episode on a world of constant μ (``--mu``, flat) at vx = 1 m/s from the same
+Each agent walks one episode on a world of constant μ (``--mu``, flat; the tiles keep their
+textures) at vx = 1 m/s from the same
 spawn and seed. Writes ``<out>.mp4`` (the agents side by side, tracking camera, real time),
 ``<out>.png`` (per-foot slip speed in contact, Σ_j τ_j², forward speed and the μ estimate against
 time) and ``<out>.json`` (the series' means and the command).
