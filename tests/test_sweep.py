@@ -81,3 +81,19 @@ def test_two_optuna_workers_share_one_sqlite_study(tmp_path):
     assert len(trials) == 2 and all(t.state == optuna.trial.TrialState.COMPLETE for t in trials)
     assert all(np.isfinite(t.value) for t in trials)  # each trial was evaluated on the batched env
     assert {t.params["n_steps"] for t in trials} <= {16, 21, 32, 48}  # the batched env's search space
+
+
+def test_an_interrupted_trial_resumes_from_its_newest_checkpoint(tmp_path):
+    import zipfile
+
+    run = tmp_path / "ppo" / "ASMP-Go1-Passive-v0_1"
+    run.mkdir(parents=True)
+    (tmp_path / "ppo" / "report_ASMP-Go1-Passive-v0_1-trials-5").mkdir()  # not a run folder
+    for steps in (30, 60):
+        with zipfile.ZipFile(run / f"rl_model_{steps}_steps.zip", "w") as z:
+            z.writestr("data", "{}")
+        (run / f"rl_model_vecnormalize_{steps}_steps.pkl").write_bytes(b"x")
+    config = {"seed": "0", "_steps": 100, "_save_freq": 30, "_train_args": ["--warm-start", "src", "--env", "E"]}
+    cmd = train_command(config, tmp_path)
+    assert cmd[cmd.index("-i") + 1] == str(run / "rl_model_60_steps.zip")
+    assert cmd[cmd.index("-n") + 1] == "40" and "--warm-start" not in cmd and "src" not in cmd

@@ -89,9 +89,9 @@ def train_command(config: dict[str, Any], log_folder: Path) -> list[str]:
     env_kwargs = [f"{k.split(':', 1)[1]}:{v}" for k, v in config.items() if k.startswith("env-kwargs:")]
     params = [f"{k.split(':', 1)[1]}:{v}" for k, v in config.items() if k.startswith("params:")]
     extra = list(config.get("_train_args", []))
-    runs = sorted((log_folder / algo).glob("*_*"), key=lambda p: int(p.name.rsplit("_", 1)[1])) if (
-        log_folder / algo
-    ).is_dir() else []  # fmt: skip
+    found = (log_folder / algo).glob("*_*") if (log_folder / algo).is_dir() else []
+    runs = sorted((p for p in found if p.is_dir() and p.name.rsplit("_", 1)[1].isdigit()),
+                  key=lambda p: int(p.name.rsplit("_", 1)[1]))  # fmt: skip
     ckpt = latest_checkpoint(runs[-1]) if runs else None
     if ckpt is not None:
         done = int(ckpt.stem.split("_")[2])
