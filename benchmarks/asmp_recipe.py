@@ -95,6 +95,9 @@ TRIALS = {
         Trial("active_critic_robot_w1", A, "passive_critic_robot", warm_start=PASSIVE_CRITIC_10M,
               env_kwargs=(ROBOT_MU, "reward_scale:-1.0"), params=(CRITIC,),
               what="privileged critic: Active-SE from Passive-SE 10M, 5M, one μ per robot, weight −1"),
+        Trial("active_critic_robot_w3", A, "passive_critic_robot", warm_start=PASSIVE_CRITIC_10M,
+              env_kwargs=(ROBOT_MU, "reward_scale:-3.0"), params=(CRITIC,),
+              what="privileged critic: Active-SE from Passive-SE 10M, 5M, one μ per robot, weight −3"),
     ]
 }  # fmt: skip
 # The from-scratch runs of the setup issue, 10M steps each, tiles, weight −0.3 (label -> partner).
