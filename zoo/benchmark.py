@@ -37,6 +37,8 @@ from typing import Any
 
 import numpy as np
 
+from zoo.cli import split_passthrough
+
 ROOT = Path(__file__).resolve().parent.parent
 ALGOS = ("ppo", "a2c", "ppo_lstm", "sac", "td3", "tqc", "crossq")
 DEFAULT_OUT = ROOT / "benchmarks" / "results" / "algorithms"
@@ -170,11 +172,7 @@ def plot(out: Path, algos: list[str], seeds: list[int]) -> None:
 
 
 def main(argv: list[str] | None = None) -> dict[str, Any]:
-    argv = list(sys.argv[1:] if argv is None else argv)
-    train_args: list[str] = []
-    if "--" in argv:
-        i = argv.index("--")
-        argv, train_args = argv[:i], argv[i + 1 :]
+    argv, train_args = split_passthrough(argv)
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--algos", nargs="+", default=list(ALGOS), choices=ALGOS)
     p.add_argument("--seeds", nargs="+", type=int, default=[0, 1, 2])

@@ -44,6 +44,7 @@ from pathlib import Path
 from typing import Any
 
 from asmp_envs.extras import require
+from zoo.cli import split_passthrough
 
 AXES = ("env", "seed", "algo")
 AXIS_PREFIXES = ("env-kwargs:", "params:")
@@ -183,11 +184,7 @@ def write_results(root: Path, rows: list[dict[str, Any]], axes: list[str]) -> No
 
 
 def main(argv: list[str] | None = None) -> list[dict[str, Any]]:
-    argv = list(sys.argv[1:] if argv is None else argv)
-    train_args: list[str] = []
-    if "--" in argv:
-        i = argv.index("--")
-        argv, train_args = argv[:i], argv[i + 1 :]
+    argv, train_args = split_passthrough(argv)
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--name", required=True, help="the sweep's name (its folder under --out)")
     p.add_argument("--grid", action="append", default=[], metavar="AXIS=V1,V2", help="one per axis")
