@@ -50,6 +50,7 @@ class Trial:
     env_kwargs: tuple[str, ...] = ()
     params: tuple[str, ...] = ()
     what: str = ""
+    before: str = "+10M warm start"  # what the warm-start run had been trained for, for the table
 
     @property
     def log_folder(self) -> Path:
@@ -98,6 +99,15 @@ TRIALS = {
         Trial("active_critic_robot_w3", A, "passive_critic_robot", warm_start=PASSIVE_CRITIC_10M,
               env_kwargs=(ROBOT_MU, "reward_scale:-3.0"), params=(CRITIC,),
               what="privileged critic: Active-SE from Passive-SE 10M, 5M, one μ per robot, weight −3"),
+        Trial("active_robot_w10", A, "passive_robot", env_kwargs=(ROBOT_MU, "reward_scale:-10.0"),
+              what="as active_robot, weight −10"),
+        # Longer runs: the 5M trials go on for 10M more from their final models (a new run, step 0).
+        Trial("active_robot_w3_15m", A, "passive_robot_15m", steps=10_000_000,
+              warm_start=str(LOGS / "active_robot_w3" / "ppo" / f"{A}_1"), env_kwargs=(ROBOT_MU, "reward_scale:-3.0"),
+              before="+10M Passive-SE, +5M active_robot_w3", what="active_robot_w3 trained 10M more"),
+        Trial("passive_robot_15m", P, "passive_robot_15m", steps=10_000_000,
+              warm_start=str(LOGS / "passive_robot" / "ppo" / f"{P}_1"), env_kwargs=(ROBOT_MU,),
+              before="+10M Passive-SE, +5M passive_robot", what="passive_robot trained 10M more"),
     ]
 }  # fmt: skip
 # The from-scratch runs of the setup issue, 10M steps each, tiles, weight −0.3 (label -> partner).
@@ -179,7 +189,7 @@ def table() -> str:
             lines.append(row)
     for t in TRIALS.values():
         e = log.get(t.name, {})
-        steps = f"{t.steps / 1e6:g}M" + (" (+10M warm start)" if t.warm_start else "")
+        steps = f"{t.steps / 1e6:g}M" + (f" ({t.before})" if t.warm_start else "")
         minutes = f"{e['train_minutes']:.0f}" if "train_minutes" in e else "–"
         row = _row(t.name, t.name, t.partner, t.what, OUT / "estimation", steps, minutes)
         if row:

@@ -324,3 +324,18 @@ def test_other_algorithms_train_on_the_batched_env_and_load(algo, tmp_path):
         obs, _, dones, _ = env.step(actor(obs))
         actor.episodes_ended(dones)
     env.close()
+
+
+def test_walk_checks_write_training_curves_and_carry_them_over_a_resume(tmp_path):
+    checks = ["--walk-checks", "1024", "--save-freq", "1024"]
+    run_dir = train(tmp_path, "ASMP-Go1-Passive-v0", steps=2048, extra=checks)
+    rows = json.loads((run_dir / "walk_checks.json").read_text())["checks"]
+    assert [r["timesteps"] for r in rows] == [1024, 2048]
+    for r in rows:
+        assert 0 <= r["mean_speed_error"] < 10 and 0 <= r["falls"] <= r["num_robots"] == 64
+        assert np.isfinite(r["check_mse_friction"]) and np.isfinite(r["check_mse_roughness"])
+    ckpt = run_dir / "rl_model_1024_steps.zip"
+    resumed = train(tmp_path, "ASMP-Go1-Passive-v0", steps=1024, extra=["-i", str(ckpt), *checks])
+    rows = json.loads((resumed / "walk_checks.json").read_text())["checks"]
+    assert [r["timesteps"] for r in rows] == [1024, 2048]  # the earlier check at 1024, then the resumed run's
+    assert "--walk-checks" in run_refused(["--env", "ASMP-Go1-Passive-v0", "--walk-checks", "1e6"], tmp_path)

@@ -7,6 +7,8 @@ import json
 import os
 import pickle
 import re
+import shutil
+import sys
 from pathlib import Path
 from typing import Any
 
@@ -58,6 +60,7 @@ class ASMPExperimentManager(ExperimentManager):
     batched_num_envs: int | None = None
     extra_callbacks: list = []  # appended to every run's callbacks (the benchmarks use it)
     warm_start: str | None = None  # a run folder whose policy, normalisation and estimator start this run
+    walk_check_every: int | None = None  # env steps between zoo.walk_check checks (zoo.train --walk-checks)
 
     def setup_experiment(self):
         Path(self.save_path).mkdir(parents=True, exist_ok=True)
@@ -88,6 +91,8 @@ class ASMPExperimentManager(ExperimentManager):
         finally:
             self.n_envs = n_envs
         self.callbacks.extend(self.extra_callbacks)
+        if self.walk_check_every:
+            self.callbacks.append(self._walk_check())
         for cb in self.callbacks:
             if isinstance(cb, CheckpointCallback):
                 cb.save_vecnormalize = True
@@ -96,6 +101,22 @@ class ASMPExperimentManager(ExperimentManager):
                 cb.save_freq = self.save_freq if self.save_freq > 0 else 0
                 if self.continue_training:
                     cb.resume_from = self.trained_agent
+
+    def _walk_check(self):
+        """Training curves for every run: speed error, falls and estimate error on held-out robots
+        every ``walk_check_every`` env steps, in ``<run>/walk_checks.json`` (kept across ``-i``)."""
+        from zoo.walk_check import WalkCheck
+
+        out = Path(self.save_path) / "walk_checks.json"
+        if self.continue_training:  # a resumed run goes on in a new folder: carry the earlier checks over
+            earlier = Path(self.trained_agent).parent / "walk_checks.json"
+            if earlier.is_file() and not out.is_file():
+                shutil.copyfile(earlier, out)
+        command = "python -m zoo.train " + " ".join(sys.argv[1:])
+        return WalkCheck(
+            self.walk_check_every, max_minutes=float("inf"), out=out, stop_when_walking=False,
+            env_id=self.env_name.gym_id, command=command,
+        )  # fmt: skip
 
     def create_envs(self, n_envs: int, eval_env: bool = False, no_log: bool = False) -> VecEnv:
         zoo.hooks.creating_eval_env = eval_env  # the hook sizes the batched env by it

@@ -5,6 +5,7 @@
     python -m zoo.train --algo ppo --env ASMP-Go1-Active-v0 -i logs/ppo/ASMP-Go1-Active-v0_1/rl_model_1000000_steps.zip
     python -m zoo.train --resume logs/ppo/ASMP-Go1-Active-v0_1    # continue from the last checkpoint
     python -m zoo.train --env ASMP-Go1-Active-v0 --warm-start logs/ppo/ASMP-Go1-Passive-v0_1  # from Passive
+    python -m zoo.train --env ASMP-Go1-Passive-v0 --walk-checks 1000000   # training curves in walk_checks.json
 
 Every rl-zoo3 flag works (``-f``, ``-P``, ``--env-kwargs``, ``-params``, ``-optimize``,
 ``--storage``...). The run folder is rl-zoo3's: ``logs/<algo>/<env>_<N>/`` with the model,
@@ -14,6 +15,8 @@ Every rl-zoo3 flag works (``-f``, ``-P``, ``--env-kwargs``, ``-params``, ``-opti
 refused. ``--warm-start RUN`` is the deliberate way: a new run (step 0, its own schedule) that
 starts from RUN's final model (else its newest complete checkpoint), normalisation and
 estimator, and writes what it took to ``warm_start.json`` in the new run folder.
+``--walk-checks N`` runs ``zoo.walk_check`` every N env steps (64 held-out robots at 1 m/s: speed
+error, falls, estimate error) into ``<run>/walk_checks.json``, carried over by ``-i``.
 """
 
 from __future__ import annotations
@@ -80,6 +83,14 @@ def build_argv(argv: list[str]) -> list[str]:
         i = next(i for i, a in enumerate(argv) if a == "--warm-start" or a.startswith("--warm-start="))
         del argv[i : i + (1 if "=" in argv[i] else 2)]
         ASMPExperimentManager.warm_start = source
+    ASMPExperimentManager.walk_check_every = None
+    if _has(argv, "--walk-checks"):
+        value = _value(argv, "--walk-checks")
+        if value is None or not value.isdigit() or int(value) <= 0:
+            raise SystemExit(f"--walk-checks takes a positive number of env steps, got {value!r}")
+        i = next(i for i, a in enumerate(argv) if a == "--walk-checks" or a.startswith("--walk-checks="))
+        del argv[i : i + (1 if "=" in argv[i] else 2)]
+        ASMPExperimentManager.walk_check_every = int(value)
     algo = _value(argv, "--algo") or "ppo"
     if not _has(argv, "--algo"):
         argv += ["--algo", algo]
