@@ -51,10 +51,14 @@ class Trial:
     params: tuple[str, ...] = ()
     what: str = ""
     before: str = "+10M warm start"  # what the warm-start run had been trained for, for the table
+    seed: int = 0
+    logs: Path = LOGS  # the trial trains in <logs>/<name>/
+    out: Path = OUT  # trials.json and estimation/<name>.json go here
+    walk_checks: int | None = None  # zoo.train --walk-checks (training curves)
 
     @property
     def log_folder(self) -> Path:
-        return LOGS / self.name
+        return self.logs / self.name
 
     @property
     def run_dir(self) -> Path:
@@ -63,8 +67,10 @@ class Trial:
         return runs[-1] if runs else self.log_folder / "ppo" / f"{self.env}_1"
 
     def command(self) -> list[str]:
-        cmd = ["-m", "zoo.train", "--algo", "ppo", "--env", self.env, "--seed", "0", "-n", str(self.steps)]
+        cmd = ["-m", "zoo.train", "--algo", "ppo", "--env", self.env, "--seed", str(self.seed), "-n", str(self.steps)]
         cmd += ["-f", str(self.log_folder), "--eval-freq", "-1", "--save-freq", "1000000"]
+        if self.walk_checks:
+            cmd += ["--walk-checks", str(self.walk_checks)]
         if self.warm_start:
             cmd += ["--warm-start", self.warm_start]
         if self.env_kwargs:
@@ -118,8 +124,8 @@ SETUP_ROWS = {
 }
 
 
-def _trials_log() -> dict:
-    path = OUT / "trials.json"
+def _trials_log(out: Path = OUT) -> dict:
+    path = out / "trials.json"
     return json.loads(path.read_text()) if path.is_file() else {}
 
 
@@ -139,20 +145,20 @@ def train(trial: Trial) -> None:
     print(f"{trial.name}: {' '.join(['python', *cmd])}", flush=True)
     t0 = time.time()
     subprocess.run([sys.executable, *cmd], cwd=ROOT, check=True)
-    log = _trials_log()
+    log = _trials_log(trial.out)
     entry = log.get(trial.name, {"train_minutes": 0.0})
     entry.update(
         command="python " + " ".join(trial.command()), steps=trial.steps, run=str(trial.run_dir), what=trial.what
     )
     entry["train_minutes"] = entry.get("train_minutes", 0.0) + (time.time() - t0) / 60
     log[trial.name] = entry
-    OUT.mkdir(parents=True, exist_ok=True)
-    (OUT / "trials.json").write_text(json.dumps(log, indent=1) + "\n")
+    trial.out.mkdir(parents=True, exist_ok=True)
+    (trial.out / "trials.json").write_text(json.dumps(log, indent=1) + "\n")
 
 
-def evaluate(trial: Trial) -> None:
+def evaluate(trial: Trial, extra: tuple[str, ...] = ()) -> None:
     cmd = ["-m", "zoo.evaluate_estimation", str(trial.run_dir), "--labels", trial.name]
-    cmd += ["--out", str(OUT / "estimation")]
+    cmd += ["--out", str(trial.out / "estimation"), *extra]
     subprocess.run([sys.executable, *cmd], cwd=ROOT, check=True)
 
 

@@ -1,0 +1,349 @@
+"""The paper's estimation results with seeds (Figure 5, Figure 8's table) and the agents we ship.
+
+    python benchmarks/asmp_paper.py run                 # the whole queue, seed by seed; resumable
+    python benchmarks/asmp_paper.py run --seeds 1       # one seed's runs
+    python benchmarks/asmp_paper.py figures             # figure5.png, figure8.md / paper.json from what finished
+    python benchmarks/asmp_paper.py agents              # the median seed of every variant into trained_agents/
+    python benchmarks/asmp_paper.py list                # every run and its command
+
+The committed recipe (``benchmarks/results/asmp/recipe/README.md``): a base run trained from
+scratch with the paper's reward on tiles for ``BASE_STEPS``, then every variant trained
+``BRANCH_STEPS`` more from it with one μ per robot and episode (``friction_source='robot'``),
+the Active variants with estimation-reward weight ``ESTIMATION_WEIGHT``. Passive-SE, Active-SE,
+Active-Roughness and Active-Joint all branch from the same Passive-SE base of their seed (the
+variants differ only by the reward, so the comparison is of the reward); No-SE, whose policy does
+not see the estimate, has its own base. Every run checks itself on held-out robots every
+``CHECK_EVERY`` env steps (``zoo.train --walk-checks``: Figure 5's curves), and every branch is
+scored by ``zoo.evaluate_estimation`` (Figure 5's histograms, Figure 8's table). One seed is
+two bases and five branches: about 45M env steps, 2 h on this 2-core machine.
+
+Resumable at every level: a finished run is not trained again, an interrupted one goes on from its
+newest checkpoint, an evaluation file is reused; what finished stays whatever fails later.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import shutil
+import subprocess
+import sys
+from dataclasses import replace
+from pathlib import Path
+
+import numpy as np
+
+sys.path.insert(0, str(Path(__file__).resolve().parent))
+from asmp_recipe import ROBOT_MU, ROOT, Trial, evaluate, train  # noqa: E402
+
+OUT = ROOT / "benchmarks" / "results" / "asmp" / "paper"
+LOGS = Path("logs/paper")
+AGENTS = ROOT / "trained_agents"
+SEEDS = (0, 1, 2)
+BASE_STEPS = 10_000_000
+BRANCH_STEPS = 5_000_000
+CHECK_EVERY = 1_000_000
+ESTIMATION_WEIGHT = -3.0  # the recipe's best trial, active_robot_w3
+
+VARIANTS = {  # label -> env id
+    "nose": "ASMP-Go1-NoSE-v0",
+    "passive": "ASMP-Go1-Passive-v0",
+    "active": "ASMP-Go1-Active-v0",
+    "active_roughness": "ASMP-Go1-ActiveRoughness-v0",
+    "active_joint": "ASMP-Go1-ActiveJoint-v0",
+}
+FIGURE5 = ("nose", "passive", "active")
+FIGURE8 = ("passive", "active", "active_roughness", "active_joint")
+# Figure 8's table in the paper: Passive, Friction, Roughness, Joint Fr.+Ro.
+PAPER_FIGURE8 = {
+    "passive": {"friction_loss": 1.00, "roughness_loss": 1.00, "torque_penalty": -0.34},
+    "active": {"friction_loss": 0.47, "roughness_loss": 1.06, "torque_penalty": -0.87},
+    "active_roughness": {"friction_loss": 0.99, "roughness_loss": 0.72, "torque_penalty": -0.84},
+    "active_joint": {"friction_loss": 0.49, "roughness_loss": 0.80, "torque_penalty": -1.18},
+}
+# The loss a variant is meant to improve (the median seed is chosen by it).
+MAIN_LOSS = {"active_roughness": "roughness_loss"}
+
+
+def plan(
+    seeds=SEEDS,
+    base_steps: int = BASE_STEPS,
+    branch_steps: int = BRANCH_STEPS,
+    check_every: int = CHECK_EVERY,
+    logs: Path = LOGS,
+    out: Path = OUT,
+    env_kwargs: tuple[str, ...] = (),
+    params: tuple[str, ...] = (),
+) -> list[Trial]:
+    """Every run in the order it trains: per seed, the Passive-SE base, its four branches, then
+    No-SE's base and branch. ``env_kwargs`` / ``params`` go to every run (the tests shrink it)."""
+    runs = []
+    common = dict(logs=logs, out=out, walk_checks=check_every, params=params)
+    for s in seeds:
+        base = {
+            v: Trial(f"{v}_base_s{s}", VARIANTS[v], f"{v}_base_s{s}", steps=base_steps, warm_start=None, seed=s,
+                     env_kwargs=env_kwargs, what=f"{VARIANTS[v]} from scratch, tiles", **common)
+            for v in ("passive", "nose")
+        }  # fmt: skip
+        for v in ("passive", "active", "active_roughness", "active_joint", "nose"):
+            source = base["nose" if v == "nose" else "passive"]
+            if v in ("passive", "nose"):
+                runs.append(source)
+            weight = (f"reward_scale:{ESTIMATION_WEIGHT}",) if v.startswith("active") else ()
+            # warm_start names the base's log folder here; run() points it at the base's final run folder
+            runs.append(
+                Trial(f"{v}_s{s}", VARIANTS[v], f"passive_s{s}", steps=branch_steps,
+                      warm_start=str(source.log_folder), seed=s, env_kwargs=(*env_kwargs, ROBOT_MU, *weight),
+                      before=f"+{base_steps / 1e6:g}M {source.name}", what=f"{VARIANTS[v]}, the recipe", **common)
+            )  # fmt: skip
+    return runs
+
+
+def branches(runs: list[Trial]) -> list[Trial]:
+    return [t for t in runs if "_base_" not in t.name]
+
+
+def resolved(trial: Trial, runs: list[Trial]) -> Trial:
+    """A branch with its warm start pointed at its base's newest run folder (a resumed base
+    finishes in ``<env>_2``, ...)."""
+    base = next((b for b in runs if b.warm_start is None and str(b.log_folder) == trial.warm_start), None)
+    return trial if base is None else replace(trial, warm_start=str(base.run_dir))
+
+
+def run(runs: list[Trial], eval_args: tuple[str, ...] = ()) -> None:
+    for t in runs:
+        t = resolved(t, runs)
+        train(t)
+        if "_base_" not in t.name:
+            evaluate(t, extra=eval_args)
+
+
+def _variant(trial: Trial) -> str:
+    return trial.name.rsplit("_s", 1)[0]
+
+
+def _estimation(trial: Trial) -> dict | None:
+    path = trial.out / "estimation" / f"{trial.name}.json"
+    return json.loads(path.read_text()) if path.is_file() else None
+
+
+def _checks(run_dir: Path) -> list[dict]:
+    path = run_dir / "walk_checks.json"
+    return json.loads(path.read_text())["checks"] if path.is_file() else []
+
+
+def curve(trial: Trial) -> list[dict]:
+    """The branch's checks after its base's, on the steps of the whole schedule."""
+    run_dir = trial.run_dir
+    first = run_dir.parent / f"{trial.env}_1"  # a resumed branch's first folder holds warm_start.json
+    report = json.loads((first / "warm_start.json").read_text()) if (first / "warm_start.json").is_file() else None
+    if report is None:
+        return _checks(run_dir)
+    offset = report["source_timesteps"]
+    rows = [dict(r, stage="base") for r in _checks(Path(report["source_run"]))]
+    return rows + [dict(r, stage="branch", timesteps=r["timesteps"] + offset) for r in _checks(run_dir)]
+
+
+def interval(values) -> tuple[float, float, float]:
+    from zoo.benchmark import bootstrap_interval
+
+    return bootstrap_interval(list(values))
+
+
+def summarise(runs: list[Trial]) -> dict:
+    """Per variant and seed: final scores, ratios to the same seed's Passive-SE, the curve; and the
+    mean and bootstrap 95 % interval over seeds."""
+    per_seed: dict[str, dict[int, dict]] = {}
+    for t in branches(runs):
+        r = _estimation(t)
+        ref = _estimation(next(p for p in runs if p.name == t.partner))
+        if r is None or ref is None:
+            continue
+        row = {"seed": t.seed, "run": str(t.run_dir), "steps": t.steps, "curve": curve(t)}
+        for measure in ("on_policy", "refit"):
+            g, rg = r[measure]["grid"], ref[measure]["grid"]
+            for loss in ("friction_loss", "roughness_loss"):
+                row[f"{measure}_{loss}"] = g[loss]
+                row[f"{measure}_{loss}_ratio"] = g[loss] / rg[loss]
+        g = r["on_policy"]["grid"]
+        row.update(
+            torque_penalty=g["torque_penalty"], foot_slip_speed=g["foot_slip_speed"],
+            speed_error=g["mean_speed_error"], falls_at_mu_ge_half=g["falls_at_mu_ge_0.5"], robots=g["robots"],
+            error_histogram=g["error_histogram"],
+        )  # fmt: skip
+        per_seed.setdefault(_variant(t), {})[t.seed] = row
+    summary = {}
+    for v, rows in per_seed.items():
+        keys = [k for k, x in next(iter(rows.values())).items() if isinstance(x, (int, float)) and k != "seed"]
+        summary[v] = {
+            "env_id": VARIANTS[v],
+            "seeds": sorted(rows),
+            "mean_and_interval": {k: interval(r[k] for r in rows.values()) for k in keys},
+            "per_seed": rows,
+        }
+    return summary
+
+
+def median_seed(rows: dict[int, dict], key: str) -> int:
+    """The seed whose ``key`` is the median (the lower of the two middle ones for an even count)."""
+    order = sorted(rows, key=lambda s: (rows[s][key], s))
+    return order[(len(order) - 1) // 2]
+
+
+def _fmt(m: tuple[float, float, float], digits: int = 2) -> str:
+    mean, lo, hi = m
+    return f"{mean:.{digits}f} [{lo:.{digits}f}, {hi:.{digits}f}]"
+
+
+def figure8_table(summary: dict) -> str:
+    lines = [
+        "| variant | seeds | friction loss, on-policy / refit (÷ Passive-SE) | roughness loss, on-policy / refit "
+        "(÷ Passive-SE) | torque penalty | foot slip (m/s) | \\|vx − 1\\| (m/s) | falls μ ≥ 0.5 | paper: friction / "
+        "roughness / torque |",
+        "|" + "---|" * 9,
+    ]
+    for v in FIGURE8:
+        if v not in summary:
+            continue
+        m, p = summary[v]["mean_and_interval"], PAPER_FIGURE8[v]
+        falls = sum(r["falls_at_mu_ge_half"] for r in summary[v]["per_seed"].values())
+        robots = sum(r["robots"] for r in summary[v]["per_seed"].values())
+        cells = [
+            f"`{VARIANTS[v]}`", str(len(summary[v]["seeds"])),
+            f"{_fmt(m['on_policy_friction_loss_ratio'])} / {_fmt(m['refit_friction_loss_ratio'])}",
+            f"{_fmt(m['on_policy_roughness_loss_ratio'])} / {_fmt(m['refit_roughness_loss_ratio'])}",
+            _fmt(m["torque_penalty"]), _fmt(m["foot_slip_speed"], 3), _fmt(m["speed_error"], 3),
+            f"{falls} of {robots}",
+            f"{p['friction_loss']:.2f} / {p['roughness_loss']:.2f} / {p['torque_penalty']:.2f}",
+        ]  # fmt: skip
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def figure5_table(summary: dict) -> str:
+    lines = [
+        "| variant | seeds | \\|vx − 1\\| (m/s) | friction loss on-policy (abs.) | friction loss refit (abs.) "
+        "| roughness loss on-policy (abs.) |",
+        "|" + "---|" * 6,
+    ]
+    for v in FIGURE5:
+        if v in summary:
+            m = summary[v]["mean_and_interval"]
+            cells = [f"`{VARIANTS[v]}`", str(len(summary[v]["seeds"])), _fmt(m["speed_error"], 3),
+                     _fmt(m["on_policy_friction_loss"], 3), _fmt(m["refit_friction_loss"], 3),
+                     _fmt(m["on_policy_roughness_loss"], 3)]  # fmt: skip
+            lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def plot_figure5(summary: dict, path: Path) -> None:
+    import matplotlib
+
+    matplotlib.use("Agg")
+    import matplotlib.pyplot as plt
+
+    from asmp_envs.estimation.evaluation import HIST_EDGES
+
+    fig, ax = plt.subplots(1, 3, figsize=(14, 4))
+    for v in FIGURE5:
+        if v not in summary:
+            continue
+        curves = [r["curve"] for r in summary[v]["per_seed"].values()]
+        n = min(len(c) for c in curves)
+        if n:
+            steps = np.array([r["timesteps"] for r in curves[0][:n]]) / 1e6
+            for k, key in enumerate(("mean_speed_error", "check_mse_friction")):
+                cells = [interval(c[i].get(key, np.nan) for c in curves) for i in range(n)]
+                mean, lo, hi = (np.array(x) for x in zip(*cells, strict=True))
+                ax[k].plot(steps, mean, "o-", ms=3, label=v)
+                ax[k].fill_between(steps, lo, hi, alpha=0.25)
+        edges = HIST_EDGES["friction"]
+        hists = [np.asarray(r["error_histogram"]["friction"], float) for r in summary[v]["per_seed"].values()]
+        density = np.mean([h / max(h.sum(), 1) for h in hists], axis=0)
+        ax[2].plot((edges[:-1] + edges[1:]) / 2, density, label=v)
+    ax[0].axhline(0.2, ls="--", c="k", lw=0.8)
+    ax[0].set(xlabel="env steps (M)", ylabel="|vx − 1| (m/s), held-out robots", title="task performance")
+    ax[1].set(xlabel="env steps (M)", ylabel="friction estimate MSE, held-out robots", title="estimate quality")
+    ax[2].set(xlabel="μ̂ − μ (constant-μ grid, on-policy)", ylabel="fraction", title="error at the end")
+    for a in ax:
+        a.legend()
+    fig.suptitle("mean and bootstrap 95 % interval over seeds; the base stage is shared by Passive and Active")
+    fig.tight_layout()
+    fig.savefig(path, dpi=100)
+    plt.close(fig)
+
+
+def figures(runs: list[Trial], out: Path = OUT) -> dict:
+    summary = summarise(runs)
+    out.mkdir(parents=True, exist_ok=True)
+    (out / "paper.json").write_text(json.dumps(summary, indent=1) + "\n")
+    tables = "## Figure 5\n\n" + figure5_table(summary) + "\n\n## Figure 8\n\n" + figure8_table(summary) + "\n"
+    (out / "tables.md").write_text(tables)
+    plot_figure5(summary, out / "figure5.png")
+    print(tables)
+    return summary
+
+
+def package_agent(trial: Trial, dest: Path, quick: bool = False) -> Path:
+    """Copy what loading needs (model, normalisation, estimator, config) from a run folder, then
+    evaluate it (``zoo.evaluate``: JSON + PNG) and record an MP4 (``zoo.enjoy``) into it."""
+    src = trial.run_dir
+    folder = dest / "ppo" / f"{trial.env}_1"
+    if folder.exists():
+        shutil.rmtree(folder)
+    (folder / trial.env).mkdir(parents=True)
+    shutil.copy2(src / f"{trial.env}.zip", folder)
+    shutil.copy2(src / "estimator.pt", folder)
+    for name in ("vecnormalize.pkl", "config.yml", "args.yml"):
+        if (src / trial.env / name).is_file():
+            shutil.copy2(src / trial.env / name, folder / trial.env)
+    (folder / trial.env / "command.txt").write_text("python " + " ".join(trial.command()) + "\n")
+    size = ["--num-envs", "4", "--seconds", "2"] if quick else []
+    py = [sys.executable, "-m"]
+    subprocess.run([*py, "zoo.evaluate", str(folder), "--commands", "0.5", "1.0", "1.5", *size], cwd=ROOT, check=True)
+    video = ["--seconds", "1", "--size", "120", "160"] if quick else ["--seconds", "10"]
+    subprocess.run([*py, "zoo.enjoy", str(folder), *video], cwd=ROOT, check=True)
+    return folder
+
+
+def agents(runs: list[Trial], dest: Path = AGENTS, quick: bool = False) -> dict:
+    """The median seed of every variant (by the loss it is meant to improve), packaged; a table."""
+    summary = summarise(runs)
+    chosen = {}
+    for v in VARIANTS:
+        if v not in summary:
+            continue
+        key = "on_policy_" + MAIN_LOSS.get(v, "friction_loss")
+        seed = median_seed(summary[v]["per_seed"], key)
+        trial = next(t for t in branches(runs) if t.name == f"{v}_s{seed}")
+        folder = package_agent(trial, dest, quick=quick)
+        chosen[v] = {"folder": str(folder.relative_to(dest)), "seed": seed, "by": key, "seeds": summary[v]["seeds"]}
+        chosen[v]["scores"] = {k: summary[v]["per_seed"][seed][k] for k in (key, "speed_error", "torque_penalty")}
+        chosen[v]["base_command"] = "python " + " ".join(
+            next(t for t in runs if t.name == f"{'nose' if v == 'nose' else 'passive'}_base_s{seed}").command()
+        )
+        chosen[v]["command"] = "python " + " ".join(trial.command())
+    (dest / "agents.json").write_text(json.dumps(chosen, indent=1) + "\n")
+    return chosen
+
+
+def main(argv: list[str] | None = None) -> None:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("action", choices=["run", "figures", "agents", "list"])
+    p.add_argument("--seeds", type=int, nargs="+", default=list(SEEDS))
+    args = p.parse_args(argv)
+    runs = plan(seeds=args.seeds)
+    if args.action == "list":
+        for t in runs:
+            print(f"{t.name}: python {' '.join(resolved(t, runs).command())}")
+    elif args.action == "run":
+        run(runs)
+        figures(plan())
+    elif args.action == "figures":
+        figures(runs)
+    else:
+        print(json.dumps(agents(runs), indent=1))
+
+
+if __name__ == "__main__":
+    main()

@@ -1,0 +1,90 @@
+"""The driver of the paper's seeded results (benchmarks/asmp_paper.py) on a tiny schedule."""
+
+import json
+import sys
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+ROOT = Path(__file__).resolve().parent.parent
+sys.path.insert(0, str(ROOT / "benchmarks"))
+import asmp_paper  # noqa: E402
+
+TINY_KWARGS = ("tile_rows:6", "tile_cols:6")
+TINY_PARAMS = (
+    "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 32, 'eval_num_envs': 4}}]",
+    "n_steps:16", "batch_size:128", "n_epochs:2",
+)  # fmt: skip
+TINY_EVAL = ("--frictions", "0.5", "2.0", "--roughness", "0", "--robots", "4", "--seconds", "2", "--no-tiled",
+             "--refit-max-epochs", "2")  # fmt: skip
+
+
+def test_median_seed_is_the_middle_one_not_the_best():
+    rows = {0: {"loss": 0.3}, 1: {"loss": 0.1}, 2: {"loss": 0.2}}
+    assert asmp_paper.median_seed(rows, "loss") == 2
+    assert asmp_paper.median_seed({0: {"loss": 0.3}, 1: {"loss": 0.1}}, "loss") == 1  # the lower middle
+    assert asmp_paper.median_seed({4: {"loss": 1.0}}, "loss") == 4
+
+
+def test_the_plan_branches_every_variant_from_its_seeds_base():
+    runs = asmp_paper.plan(seeds=(0, 1))
+    names = [t.name for t in runs]
+    assert names[:7] == ["passive_base_s0", "passive_s0", "active_s0", "active_roughness_s0", "active_joint_s0",
+                         "nose_base_s0", "nose_s0"]  # fmt: skip
+    for t in runs:
+        if "_base_" in t.name:
+            assert t.warm_start is None and t.steps == asmp_paper.BASE_STEPS
+            continue
+        base = "nose_base" if t.name.startswith("nose") else "passive_base"
+        assert t.warm_start.endswith(f"{base}_s{t.seed}") and t.partner == f"passive_s{t.seed}"
+        assert "friction_source:'robot'" in t.env_kwargs
+        assert any(k.startswith("reward_scale") for k in t.env_kwargs) == t.name.startswith("active")
+        assert f"--walk-checks {asmp_paper.CHECK_EVERY}" in " ".join(t.command())
+
+
+@pytest.fixture(scope="module")
+def tiny(tmp_path_factory):
+    tmp = tmp_path_factory.mktemp("paper")
+    runs = asmp_paper.plan(seeds=(0,), base_steps=1024, branch_steps=512, check_every=1024, logs=tmp / "logs",
+                           out=tmp / "out", env_kwargs=TINY_KWARGS, params=TINY_PARAMS)  # fmt: skip
+    asmp_paper.run(runs, eval_args=TINY_EVAL)
+    return tmp, runs
+
+
+def test_tiny_queue_trains_evaluates_and_draws_both_figures(tiny):
+    tmp, runs = tiny
+    asmp_paper.run(runs, eval_args=TINY_EVAL)  # again: nothing left to do, nothing retrained
+    trials = json.loads((tmp / "out" / "trials.json").read_text())
+    assert sorted(trials) == sorted(t.name for t in runs)
+    summary = asmp_paper.figures(runs, out=tmp / "out")
+    assert set(summary) == set(asmp_paper.VARIANTS)
+    passive = summary["passive"]["mean_and_interval"]
+    assert passive["on_policy_friction_loss_ratio"][0] == pytest.approx(1.0)
+    active = summary["active"]["per_seed"][0]
+    assert active["on_policy_friction_loss_ratio"] > 0 and np.isfinite(active["refit_friction_loss_ratio"])
+    # the curve: the base's check, then the branch's on the whole schedule's steps
+    base_steps = [r["timesteps"] for r in active["curve"] if r["stage"] == "base"]
+    assert base_steps and base_steps[0] >= 1024 and "check_mse_friction" in active["curve"][0]
+    table = (tmp / "out" / "tables.md").read_text()
+    for env_id in asmp_paper.VARIANTS.values():
+        assert f"`{env_id}`" in table
+    assert "0.47 / 1.06 / -0.87" in table  # the paper's numbers beside ours
+    assert (tmp / "out" / "figure5.png").stat().st_size > 10_000
+
+
+def test_agents_are_packaged_loadable_with_evaluation_and_video(tiny):
+    from asmp_envs.agents import load_agent
+
+    tmp, runs = tiny
+    chosen = asmp_paper.agents(runs, dest=tmp / "agents", quick=True)
+    assert set(chosen) == set(asmp_paper.VARIANTS)
+    for v, entry in chosen.items():
+        folder = tmp / "agents" / entry["folder"]
+        env_id = asmp_paper.VARIANTS[v]
+        assert entry["seed"] == 0 and "--warm-start" in entry["command"] and "--walk-checks" in entry["base_command"]
+        assert (folder / "evaluation" / "evaluation.json").is_file() and list((folder / "videos").glob("*.mp4"))
+        assert list((folder / "evaluation").glob("*.png"))
+        agent = load_agent(folder)
+        assert agent.env_id == env_id and agent.estimator is not None
+    assert json.loads((tmp / "agents" / "agents.json").read_text()) == chosen
