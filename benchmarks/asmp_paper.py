@@ -324,7 +324,43 @@ def agents(runs: list[Trial], dest: Path = AGENTS, quick: bool = False) -> dict:
         )
         chosen[v]["command"] = "python " + " ".join(trial.command())
     (dest / "agents.json").write_text(json.dumps(chosen, indent=1) + "\n")
+    write_agents_readme(chosen, dest)
     return chosen
+
+
+BEGIN, END = "<!-- agents: benchmarks/asmp_paper.py agents -->", "<!-- end agents -->"
+
+
+def agents_table(chosen: dict, dest: Path) -> str:
+    lines = [
+        "| agent | median seed of | chosen by | \\|vx − 1\\| at 0.5 / 1.0 / 1.5 m/s, falls (64 robots) "
+        "| how it was trained |",
+        "|---|---|---|---|---|",
+    ]
+    for entry in chosen.values():
+        ev = json.loads((dest / entry["folder"] / "evaluation" / "evaluation.json").read_text())
+        tracking = " / ".join(f"{c['mean_speed_error']:.3f}" for c in ev["commands"])
+        falls = sum(c["falls"] for c in ev["commands"])
+        score = entry["scores"][entry["by"]]
+        cells = [
+            f"`{entry['folder']}`", f"seeds {', '.join(map(str, entry['seeds']))}: seed {entry['seed']}",
+            f"{entry['by']} {score:.3f}", f"{tracking}, {falls} falls",
+            f"`{entry['base_command']}`, then `{entry['command']}`",
+        ]  # fmt: skip
+        lines.append("| " + " | ".join(cells) + " |")
+    return "\n".join(lines)
+
+
+def write_agents_readme(chosen: dict, dest: Path) -> None:
+    """The table between the markers of ``<dest>/README.md`` (appended if they are missing)."""
+    path = dest / "README.md"
+    text = path.read_text() if path.is_file() else "# Trained agents\n"
+    block = f"{BEGIN}\n{agents_table(chosen, dest)}\n{END}"
+    if BEGIN in text and END in text:
+        text = text[: text.index(BEGIN)] + block + text[text.index(END) + len(END) :]
+    else:
+        text = text.rstrip("\n") + "\n\n" + block + "\n"
+    path.write_text(text)
 
 
 def main(argv: list[str] | None = None) -> None:

@@ -88,3 +88,7 @@ def test_agents_are_packaged_loadable_with_evaluation_and_video(tiny):
         agent = load_agent(folder)
         assert agent.env_id == env_id and agent.estimator is not None
     assert json.loads((tmp / "agents" / "agents.json").read_text()) == chosen
+    readme = (tmp / "agents" / "README.md").read_text()
+    assert all(f"`{entry['folder']}`" in readme for entry in chosen.values())
+    asmp_paper.agents(runs, dest=tmp / "agents", quick=True)  # again: the table is replaced, not repeated
+    assert (tmp / "agents" / "README.md").read_text().count(asmp_paper.BEGIN) == 1
