@@ -9,7 +9,8 @@
 The committed recipe (``benchmarks/results/asmp/recipe/README.md``): a base run trained from
 scratch with the paper's reward on tiles for ``BASE_STEPS``, then every variant trained
 ``BRANCH_STEPS`` more from it with one μ per robot and episode (``friction_source='robot'``),
-the Active variants with estimation-reward weight ``ESTIMATION_WEIGHT``. Passive-SE, Active-SE,
+the Active variants with estimation-reward weight ``ESTIMATION_WEIGHT``, every run with the
+privileged critic (``CRITIC``: the value function also sees the true terrain). Passive-SE, Active-SE,
 Active-Roughness and Active-Joint all branch from the same Passive-SE base of their seed (the
 variants differ only by the reward, so the comparison is of the reward); No-SE, whose policy does
 not see the estimate, has its own base. Every run checks itself on held-out robots every
@@ -43,7 +44,8 @@ SEEDS = (0, 1, 2)
 BASE_STEPS = 10_000_000
 BRANCH_STEPS = 5_000_000
 CHECK_EVERY = 1_000_000
-ESTIMATION_WEIGHT = -3.0  # the recipe's best trial, active_robot_w3
+ESTIMATION_WEIGHT = -3.0  # the recipe's best trial: active_critic_robot_w3
+CRITIC = "privileged_critic:True"  # every run's critic sees the privileged terrain (the recipe's best trials)
 
 VARIANTS = {  # label -> env id
     "nose": "ASMP-Go1-NoSE-v0",
@@ -79,6 +81,7 @@ def plan(
     No-SE's base and branch. ``env_kwargs`` / ``params`` go to every run (the tests shrink it)."""
     runs = []
     common = dict(logs=logs, out=out, walk_checks=check_every, params=params)
+    env_kwargs = (*env_kwargs, CRITIC)
     for s in seeds:
         base = {
             v: Trial(f"{v}_base_s{s}", VARIANTS[v], f"{v}_base_s{s}", steps=base_steps, warm_start=None, seed=s,

@@ -33,6 +33,7 @@ def test_the_plan_branches_every_variant_from_its_seeds_base():
     assert names[:7] == ["passive_base_s0", "passive_s0", "active_s0", "active_roughness_s0", "active_joint_s0",
                          "nose_base_s0", "nose_s0"]  # fmt: skip
     for t in runs:
+        assert asmp_paper.CRITIC in t.env_kwargs
         if "_base_" in t.name:
             assert t.warm_start is None and t.steps == asmp_paper.BASE_STEPS
             continue
