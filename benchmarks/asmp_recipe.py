@@ -38,6 +38,7 @@ CRITIC = (
     "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 1024, 'eval_num_envs': 16, 'privileged_critic': True}}]"
 )
 ROBOT_MU = "friction_source:'robot'"
+FROZEN_POLICY = "learning_rate:0.0"  # PPO's updates move nothing; the estimator has its own optimiser
 
 
 @dataclass(frozen=True)
@@ -122,6 +123,17 @@ TRIALS = {
               warm_start=str(LOGS / "passive_critic_robot" / "ppo" / f"{P}_1"), env_kwargs=(ROBOT_MU,),
               params=(CRITIC,), before="+10M Passive-SE, +5M passive_critic_robot",
               what="passive_critic_robot trained 10M more"),
+        # The estimator catches up: 2M steps more with the policy frozen (PPO's learning rate 0; the
+        # concurrent estimator goes on learning from the rollouts), the same for the partner.
+        Trial("active_critic_robot_w10_estfit", A, "passive_critic_robot_estfit", steps=2_000_000,
+              warm_start=str(LOGS / "active_critic_robot_w10" / "ppo" / f"{A}_1"),
+              env_kwargs=(ROBOT_MU, "reward_scale:-10.0"), params=(CRITIC, FROZEN_POLICY),
+              before="+10M Passive-SE, +5M active_critic_robot_w10",
+              what="active_critic_robot_w10, then 2M steps with the policy frozen: only the estimator learns"),
+        Trial("passive_critic_robot_estfit", P, "passive_critic_robot_estfit", steps=2_000_000,
+              warm_start=str(LOGS / "passive_critic_robot" / "ppo" / f"{P}_1"), env_kwargs=(ROBOT_MU,),
+              params=(CRITIC, FROZEN_POLICY), before="+10M Passive-SE, +5M passive_critic_robot",
+              what="passive_critic_robot, then 2M steps with the policy frozen: only the estimator learns"),
         Trial("passive_robot_15m", P, "passive_robot_15m", steps=10_000_000,
               warm_start=str(LOGS / "passive_robot" / "ppo" / f"{P}_1"), env_kwargs=(ROBOT_MU,),
               before="+10M Passive-SE, +5M passive_robot", what="passive_robot trained 10M more"),
