@@ -107,3 +107,17 @@ def test_foot_slip_counts_only_feet_in_contact():
 
     out = foot_slip_speeds(Task(), {"foot_contact": np.array([[True, True, False, False]])})
     np.testing.assert_allclose(out, [[0.3, 0.0, nan, nan]])
+
+
+def test_history_ablation_refits_every_length_on_the_same_steps_and_refuses_longer_ones():
+    from asmp_envs.estimation.evaluation import history_ablation
+
+    agent = StandingAgent()
+    grid = EvaluationGrid(frictions=(0.5, 2.0), roughness=(0.0,), robots=10, seconds=0.4, tiled=False)
+    result = history_ablation(agent, grid, (1, 3, 5), show_progress=False, max_epochs=2, stride=1)
+    assert list(result["lengths"]) == ["1", "3", "5"] and result["agent_history_length"] == 5
+    samples = {r["samples"] for r in result["lengths"].values()}
+    assert len(samples) == 1 and samples.pop() > 0  # every length scored on the same held-out steps
+    assert all(np.isfinite(r["friction_loss"]) for r in result["lengths"].values())
+    with pytest.raises(ValueError, match="1..5"):
+        history_ablation(agent, grid, (3, 6), show_progress=False)

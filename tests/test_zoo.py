@@ -339,3 +339,14 @@ def test_walk_checks_write_training_curves_and_carry_them_over_a_resume(tmp_path
     rows = json.loads((resumed / "walk_checks.json").read_text())["checks"]
     assert [r["timesteps"] for r in rows] == [1024, 2048]  # the earlier check at 1024, then the resumed run's
     assert "--walk-checks" in run_refused(["--env", "ASMP-Go1-Passive-v0", "--walk-checks", "1e6"], tmp_path)
+
+
+def test_estimator_history_benchmark_writes_every_length_and_keeps_what_it_has(active_run, tmp_path):
+    args = [str(ROOT / "benchmarks" / "estimator_history.py"), str(active_run), "--labels", "tiny", "--lengths", "1",
+            "10", "--frictions", "0.5", "2", "--roughness", "0", "--robots", "4", "--seconds", "1.2",
+            "--refit-max-epochs", "2", "--out", str(tmp_path / "out")]  # fmt: skip
+    run(args, tmp_path, module=None)
+    result = json.loads((tmp_path / "out" / "estimator_history.json").read_text())["results"]["tiny"]
+    assert list(result["lengths"]) == ["1", "10"] and result["agent_history_length"] == 30
+    assert (tmp_path / "out" / "estimator_history.png").is_file()
+    assert "kept" in run(args, tmp_path, module=None).stdout

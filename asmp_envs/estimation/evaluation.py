@@ -433,6 +433,27 @@ def evaluate_agent(
     return result
 
 
+def history_ablation(
+    agent, grid: EvaluationGrid, lengths: tuple[int, ...], show_progress: bool = True, **refit_kwargs: Any
+) -> dict[str, Any]:
+    """The estimator's history length, on one frozen behaviour: for every H in ``lengths`` a fresh
+    estimator that sees the last H observations is fitted and scored as the refit measure is, on
+    the same rollouts of ``agent`` on ``grid`` and the same scored steps (so H is at most the
+    agent's own history length: those are the steps that have it)."""
+    h = agent.estimator.history_length
+    bad = [n for n in lengths if not 1 <= n <= h]
+    if bad:
+        raise ValueError(f"history lengths {bad}: each must be in 1..{h}, the agent's own history length")
+    worlds: list[float | None] = list(grid.roughness) + ([None] if grid.tiled else [])
+    rollouts = [rollout(agent, grid, r, show_progress) for r in worlds]
+    result: dict[str, Any] = {"grid": grid.to_dict(), "agent_history_length": h, "lengths": {}}
+    for n in lengths:
+        fit = refit(rollouts, n, agent.estimator.hidden_sizes, show_progress=show_progress, **refit_kwargs)
+        keys = ("friction_loss", "roughness_loss", "r2_friction", "r2_roughness", "spearman_mu", "samples")
+        result["lengths"][str(n)] = {"epochs": fit["epochs"], **{k: fit["grid"][k] for k in keys}}
+    return result
+
+
 def compare(results: dict[str, dict[str, Any]], reference: str) -> dict[str, Any]:
     """Losses, torque and slip of every result as ratios to the ``reference`` result's."""
     if reference not in results:

@@ -1,6 +1,6 @@
 """Pretrain the ``ConvBackbone`` without labels on rendered frames of many worlds.
 
-    python -m asmp_envs.vision.pretrain --out benchmarks/results/vision/pretrained_backbone/conv_pretrained.pt --minutes 25
+    python -m asmp_envs.vision.pretrain --out pretrained/conv_pretrained.pt --minutes 25
 
 Frames: worlds of random terrain-type tiles (all six types, seeds ``--world-seeds``, never the
 vision benchmarks' worlds 0–3), seen from free cameras at random places, heights (0.3–9 m) and
