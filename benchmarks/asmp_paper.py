@@ -19,7 +19,12 @@ scored by ``zoo.evaluate_estimation`` (Figure 5's histograms, Figure 8's table).
 two bases and five branches: about 45M env steps, 2 h on this 2-core machine.
 
 Resumable at every level: a finished run is not trained again, an interrupted one goes on from its
-newest checkpoint, an evaluation file is reused; what finished stays whatever fails later.
+newest checkpoint, an evaluation file is reused; what finished stays whatever fails later. The log
+folders (``logs/paper/``) are not committed and may not outlive a session, so every finished run is
+also kept in ``<out>/runs/<name>/`` (committed): its training curve, warm-start report and, for a
+branch, what loading the agent needs (model, normalisation, config, the estimator's weights without
+its optimiser state). The figures and the agents are made from there, and a kept branch is not
+trained again: seeds can be trained in different sessions.
 """
 
 from __future__ import annotations
@@ -113,12 +118,54 @@ def resolved(trial: Trial, runs: list[Trial]) -> Trial:
     return trial if base is None else replace(trial, warm_start=str(base.run_dir))
 
 
+def kept(trial: Trial) -> Path:
+    """Where a finished run is kept (committed): ``<out>/runs/<name>/``, a run folder's layout."""
+    return trial.out / "runs" / trial.name
+
+
+def is_kept(trial: Trial) -> bool:
+    folder = kept(trial)
+    if "_base_" in trial.name:
+        return (folder / "walk_checks.json").is_file()
+    return (folder / f"{trial.env}.zip").is_file() and (trial.out / "estimation" / f"{trial.name}.json").is_file()
+
+
+def keep(trial: Trial) -> Path:
+    """Copy what the figures and the agents need from the run's log folders into ``kept(trial)``."""
+    import torch
+
+    src, folder = trial.run_dir, kept(trial)
+    folder.mkdir(parents=True, exist_ok=True)
+    first = src.parent / f"{trial.env}_1"  # a resumed run's first folder holds warm_start.json
+    for f in (src / "walk_checks.json", first / "warm_start.json"):
+        if f.is_file():
+            shutil.copy2(f, folder / f.name)
+    if "_base_" in trial.name:  # a base is needed again only by its branches, which are kept themselves
+        return folder
+    (folder / trial.env).mkdir(exist_ok=True)
+    for name in ("vecnormalize.pkl", "config.yml", "args.yml"):
+        if (src / trial.env / name).is_file():
+            shutil.copy2(src / trial.env / name, folder / trial.env)
+    ckpt = torch.load(src / "estimator.pt", map_location="cpu", weights_only=False)
+    torch.save(dict(ckpt, optimizer=None), folder / "estimator.pt")  # the optimiser state is 2/3 of the file
+    shutil.copy2(src / f"{trial.env}.zip", folder)  # last: its presence marks the run kept
+    return folder
+
+
 def run(runs: list[Trial], eval_args: tuple[str, ...] = ()) -> None:
     for t in runs:
         t = resolved(t, runs)
+        if is_kept(t) and ("_base_" not in t.name or all(is_kept(b) for b in branches_of(t, runs))):
+            print(f"{t.name}: kept in {kept(t)}")
+            continue
         train(t)
         if "_base_" not in t.name:
             evaluate(t, extra=eval_args)
+        keep(t)
+
+
+def branches_of(base: Trial, runs: list[Trial]) -> list[Trial]:
+    return [t for t in runs if t.warm_start in (str(base.log_folder), str(base.run_dir))]
 
 
 def _variant(trial: Trial) -> str:
@@ -135,16 +182,17 @@ def _checks(run_dir: Path) -> list[dict]:
     return json.loads(path.read_text())["checks"] if path.is_file() else []
 
 
-def curve(trial: Trial) -> list[dict]:
-    """The branch's checks after its base's, on the steps of the whole schedule."""
-    run_dir = trial.run_dir
-    first = run_dir.parent / f"{trial.env}_1"  # a resumed branch's first folder holds warm_start.json
-    report = json.loads((first / "warm_start.json").read_text()) if (first / "warm_start.json").is_file() else None
-    if report is None:
-        return _checks(run_dir)
-    offset = report["source_timesteps"]
-    rows = [dict(r, stage="base") for r in _checks(Path(report["source_run"]))]
-    return rows + [dict(r, stage="branch", timesteps=r["timesteps"] + offset) for r in _checks(run_dir)]
+def curve(trial: Trial, runs: list[Trial]) -> list[dict]:
+    """The branch's checks after its base's, on the steps of the whole schedule (from the kept runs)."""
+    folder = kept(trial)
+    report_file = folder / "warm_start.json"
+    base = next((b for b in runs if b.warm_start is None and trial.warm_start in (str(b.log_folder), str(b.run_dir))),
+                None)  # fmt: skip
+    if base is None or not report_file.is_file():
+        return _checks(folder)
+    offset = json.loads(report_file.read_text())["source_timesteps"]
+    rows = [dict(r, stage="base") for r in _checks(kept(base))]
+    return rows + [dict(r, stage="branch", timesteps=r["timesteps"] + offset) for r in _checks(folder)]
 
 
 def interval(values) -> tuple[float, float, float]:
@@ -160,9 +208,9 @@ def summarise(runs: list[Trial]) -> dict:
     for t in branches(runs):
         r = _estimation(t)
         ref = _estimation(next(p for p in runs if p.name == t.partner))
-        if r is None or ref is None:
+        if r is None or ref is None or not is_kept(t):
             continue
-        row = {"seed": t.seed, "run": str(t.run_dir), "steps": t.steps, "curve": curve(t)}
+        row = {"seed": t.seed, "run": str(kept(t)), "steps": t.steps, "curve": curve(t, runs)}
         for measure in ("on_policy", "refit"):
             g, rg = r[measure]["grid"], ref[measure]["grid"]
             for loss in ("friction_loss", "roughness_loss"):
@@ -288,9 +336,9 @@ def figures(runs: list[Trial], out: Path = OUT) -> dict:
 
 
 def package_agent(trial: Trial, dest: Path, quick: bool = False) -> Path:
-    """Copy what loading needs (model, normalisation, estimator, config) from a run folder, then
+    """Copy what loading needs (model, normalisation, estimator, config) from the kept run, then
     evaluate it (``zoo.evaluate``: JSON + PNG) and record an MP4 (``zoo.enjoy``) into it."""
-    src = trial.run_dir
+    src = kept(trial)
     folder = dest / "ppo" / f"{trial.env}_1"
     if folder.exists():
         shutil.rmtree(folder)

@@ -1,11 +1,13 @@
 """The driver of the paper's seeded results (benchmarks/asmp_paper.py) on a tiny schedule."""
 
 import json
+import shutil
 import sys
 from pathlib import Path
 
 import numpy as np
 import pytest
+import torch
 
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "benchmarks"))
@@ -50,12 +52,32 @@ def tiny(tmp_path_factory):
     runs = asmp_paper.plan(seeds=(0,), base_steps=1024, branch_steps=512, check_every=1024, logs=tmp / "logs",
                            out=tmp / "out", env_kwargs=TINY_KWARGS, params=TINY_PARAMS)  # fmt: skip
     asmp_paper.run(runs, eval_args=TINY_EVAL)
+    shutil.rmtree(tmp / "logs")  # log folders may not outlive a session: all below uses the kept runs
     return tmp, runs
 
 
-def test_tiny_queue_trains_evaluates_and_draws_both_figures(tiny):
+def test_every_finished_run_is_kept_with_what_loading_needs(tiny):
     tmp, runs = tiny
-    asmp_paper.run(runs, eval_args=TINY_EVAL)  # again: nothing left to do, nothing retrained
+    for t in runs:
+        folder = tmp / "out" / "runs" / t.name
+        if "_base_" in t.name:  # (the tiny branches are shorter than one check)
+            assert (folder / "walk_checks.json").is_file()
+            assert not (folder / f"{t.env}.zip").exists()  # a base is not shipped
+            continue
+        assert (folder / f"{t.env}.zip").is_file() and (folder / t.env / "vecnormalize.pkl").is_file()
+        assert json.loads((folder / "warm_start.json").read_text())["source_timesteps"] >= 1024
+        est = torch.load(folder / "estimator.pt", weights_only=False)
+        assert est["optimizer"] is None and est["state_dict"]
+
+
+def test_tiny_queue_trains_evaluates_and_draws_both_figures(tiny, monkeypatch):
+    tmp, runs = tiny
+
+    def no_training(trial):
+        raise AssertionError(f"{trial.name} trained again")
+
+    monkeypatch.setattr(asmp_paper, "train", no_training)
+    asmp_paper.run(runs, eval_args=TINY_EVAL)  # again, without the logs: nothing left to do, nothing retrained
     trials = json.loads((tmp / "out" / "trials.json").read_text())
     assert sorted(trials) == sorted(t.name for t in runs)
     summary = asmp_paper.figures(runs, out=tmp / "out")
