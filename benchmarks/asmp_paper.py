@@ -21,7 +21,7 @@ two bases and five branches: about 45M env steps, 2 h on this 2-core machine.
 Resumable at every level: a finished run is not trained again, an interrupted one goes on from its
 newest checkpoint, an evaluation file is reused; what finished stays whatever fails later. The log
 folders (``logs/paper/``) are not committed and may not outlive a session, so every finished run is
-also kept in ``<out>/runs/<name>/`` (committed): its training curve, warm-start report and, for a
+also kept in ``<out>/runs/<name>/ppo/<env>_1/`` (committed): its training curve, warm-start report and, for a
 branch, what loading the agent needs (model, normalisation, config, the estimator's weights without
 its optimiser state). The figures and the agents are made from there, and a kept branch is not
 trained again: seeds can be trained in different sessions.
@@ -119,8 +119,9 @@ def resolved(trial: Trial, runs: list[Trial]) -> Trial:
 
 
 def kept(trial: Trial) -> Path:
-    """Where a finished run is kept (committed): ``<out>/runs/<name>/``, a run folder's layout."""
-    return trial.out / "runs" / trial.name
+    """Where a finished run is kept (committed): ``<out>/runs/<name>/ppo/<env>_1/``, a run folder
+    that ``load_agent``, ``zoo.evaluate`` and ``zoo.train --warm-start`` take as it is."""
+    return trial.out / "runs" / trial.name / "ppo" / f"{trial.env}_1"
 
 
 def is_kept(trial: Trial) -> bool:

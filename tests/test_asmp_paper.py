@@ -57,9 +57,11 @@ def tiny(tmp_path_factory):
 
 
 def test_every_finished_run_is_kept_with_what_loading_needs(tiny):
+    from asmp_envs.agents import load_agent
+
     tmp, runs = tiny
     for t in runs:
-        folder = tmp / "out" / "runs" / t.name
+        folder = tmp / "out" / "runs" / t.name / "ppo" / f"{t.env}_1"
         if "_base_" in t.name:  # (the tiny branches are shorter than one check)
             assert (folder / "walk_checks.json").is_file()
             assert not (folder / f"{t.env}.zip").exists()  # a base is not shipped
@@ -68,6 +70,7 @@ def test_every_finished_run_is_kept_with_what_loading_needs(tiny):
         assert json.loads((folder / "warm_start.json").read_text())["source_timesteps"] >= 1024
         est = torch.load(folder / "estimator.pt", weights_only=False)
         assert est["optimizer"] is None and est["state_dict"]
+        assert load_agent(folder).env_id == t.env  # a run folder as zoo's commands take it
 
 
 def test_tiny_queue_trains_evaluates_and_draws_both_figures(tiny, monkeypatch):
