@@ -34,6 +34,7 @@ SETUP = ROOT / "benchmarks" / "results" / "asmp" / "setup" / "estimation"
 LOGS = Path("logs/recipe")
 PASSIVE_10M = "logs/asmp/ppo/ASMP-Go1-Passive-v0_1"  # walked at 4.02M, trained to 10M (setup README)
 PASSIVE_CRITIC_10M = "logs/asmp_critic/ppo/ASMP-Go1-Passive-v0_1"
+PAPER_RUNS = Path("benchmarks/results/asmp/paper/runs")  # kept runs of benchmarks/asmp_paper.py
 CRITIC = (
     "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 1024, 'eval_num_envs': 16, 'privileged_critic': True}}]"
 )
@@ -137,6 +138,16 @@ TRIALS = {
         Trial("passive_robot_15m", P, "passive_robot_15m", steps=10_000_000,
               warm_start=str(LOGS / "passive_robot" / "ppo" / f"{P}_1"), env_kwargs=(ROBOT_MU,),
               before="+10M Passive-SE, +5M passive_robot", what="passive_robot trained 10M more"),
+        # The longer pair again, from the seed-0 branches of benchmarks/asmp_paper.py (kept, committed):
+        # the same recipe as active_critic_robot_w3 on a base trained from scratch with the critic.
+        Trial("active_paper_s0_15m", A, "passive_paper_s0_15m", steps=10_000_000,
+              warm_start=str(PAPER_RUNS / "active_s0" / "ppo" / f"{A}_1"),
+              env_kwargs=("privileged_critic:True", ROBOT_MU, "reward_scale:-3.0"),
+              before="+10M passive_base_s0, +5M active_s0", what="the paper queue's active_s0 trained 10M more"),
+        Trial("passive_paper_s0_15m", P, "passive_paper_s0_15m", steps=10_000_000,
+              warm_start=str(PAPER_RUNS / "passive_s0" / "ppo" / f"{P}_1"),
+              env_kwargs=("privileged_critic:True", ROBOT_MU),
+              before="+10M passive_base_s0, +5M passive_s0", what="the paper queue's passive_s0 trained 10M more"),
     ]
 }  # fmt: skip
 # The from-scratch runs of the setup issue, 10M steps each, tiles, weight −0.3 (label -> partner).
