@@ -227,6 +227,17 @@ def table() -> str:
         row = _row(f"setup/{label}", label, partner, what, SETUP, "10M", "see setup")
         if row:
             lines.append(row)
+    # The seeded runs of benchmarks/asmp_paper.py use the recipe on a base trained from scratch with the critic.
+    paper = ROOT / PAPER_RUNS.parent
+    paper_log = _trials_log(paper)
+    for path in sorted((paper / "estimation").glob("*_s[0-9]*.json")):
+        label, seed = path.stem, path.stem.rsplit("_s", 1)[1]
+        e = paper_log.get(label, {})
+        minutes = f"{e['train_minutes']:.0f}" if "train_minutes" in e else "–"
+        what = f"the paper queue, seed {seed}: {e.get('what', '')}"
+        row = _row(f"paper/{label}", label, f"passive_s{seed}", what, path.parent, f"5M (+10M base_s{seed})", minutes)
+        if row and not label.startswith("nose"):  # No-SE has no estimator of its own to compare
+            lines.append(row)
     for t in TRIALS.values():
         e = log.get(t.name, {})
         steps = f"{t.steps / 1e6:g}M" + (f" ({t.before})" if t.warm_start else "")
