@@ -34,6 +34,7 @@ import json
 import shutil
 import subprocess
 import sys
+import zipfile
 from dataclasses import replace
 from pathlib import Path
 
@@ -149,8 +150,24 @@ def keep(trial: Trial) -> Path:
             shutil.copy2(src / trial.env / name, folder / trial.env)
     ckpt = torch.load(src / "estimator.pt", map_location="cpu", weights_only=False)
     torch.save(dict(ckpt, optimizer=None), folder / "estimator.pt")  # the optimiser state is 2/3 of the file
-    shutil.copy2(src / f"{trial.env}.zip", folder)  # last: its presence marks the run kept
+    slim_model(src / f"{trial.env}.zip", folder / f"{trial.env}.zip")  # last: its presence marks the run kept
     return folder
+
+
+def slim_model(src: Path, dest: Path) -> None:
+    """An SB3 model zip without the last observations of every training env (``_last_obs``,
+    ``_last_original_obs``: two thirds of the file at 1024 robots; a new ``learn`` resets the env
+    and sets them again), deflated."""
+    with zipfile.ZipFile(src) as zin, zipfile.ZipFile(dest.with_suffix(".tmp"), "w", zipfile.ZIP_DEFLATED) as zout:
+        for item in zin.infolist():
+            payload = zin.read(item.filename)
+            if item.filename == "data":
+                data = json.loads(payload)
+                for key in ("_last_obs", "_last_original_obs"):
+                    data.pop(key, None)
+                payload = json.dumps(data, indent=4).encode()
+            zout.writestr(item.filename, payload)
+    dest.with_suffix(".tmp").replace(dest)
 
 
 def run(runs: list[Trial], eval_args: tuple[str, ...] = ()) -> None:
@@ -367,7 +384,7 @@ def agents(runs: list[Trial], dest: Path = AGENTS, quick: bool = False) -> dict:
             continue
         key = "on_policy_" + MAIN_LOSS.get(v, "friction_loss")
         seed = median_seed(summary[v]["per_seed"], key)
-        trial = next(t for t in branches(runs) if t.name == f"{v}_s{seed}")
+        trial = resolved(next(t for t in branches(runs) if t.name == f"{v}_s{seed}"), runs)  # the command as it ran
         folder = package_agent(trial, dest, quick=quick)
         chosen[v] = {"folder": str(folder.relative_to(dest)), "seed": seed, "by": key, "seeds": summary[v]["seeds"]}
         chosen[v]["scores"] = {k: summary[v]["per_seed"][seed][k] for k in (key, "speed_error", "torque_penalty")}

@@ -3,6 +3,7 @@
 import json
 import shutil
 import sys
+import zipfile
 from pathlib import Path
 
 import numpy as np
@@ -71,6 +72,8 @@ def test_every_finished_run_is_kept_with_what_loading_needs(tiny):
         est = torch.load(folder / "estimator.pt", weights_only=False)
         assert est["optimizer"] is None and est["state_dict"]
         assert load_agent(folder).env_id == t.env  # a run folder as zoo's commands take it
+        with zipfile.ZipFile(folder / f"{t.env}.zip") as z:  # the training envs' last observations left out
+            assert "_last_obs" not in json.loads(z.read("data")) and "policy.pth" in z.namelist()
 
 
 def test_tiny_queue_trains_evaluates_and_draws_both_figures(tiny, monkeypatch):

@@ -8,7 +8,8 @@
   - - env
     - ASMP-Go1-Passive-v0
   - - env_kwargs
-    - null
+    - friction_source: robot
+      privileged_critic: true
   - - eval_env_kwargs
     - null
   - - eval_episodes
@@ -20,7 +21,7 @@
   - - hyperparams
     - null
   - - log_folder
-    - logs/time_to_walk
+    - logs/paper/passive_s0
   - - log_interval
     - -1
   - - max_total_trials
@@ -34,7 +35,7 @@
   - - n_startup_trials
     - 10
   - - n_timesteps
-    - 1000000000
+    - 5000000
   - - n_trials
     - 500
   - - no_optim_plots
@@ -52,7 +53,7 @@
   - - sampler
     - tpe
   - - save_freq
-    - 2000000
+    - 1000000
   - - save_replay_buffer
     - false
   - - seed

@@ -3,9 +3,10 @@
     - 5376
   - - callback
     - - asmp_envs.estimation.training.EstimatorCallback:
-          batch_size: 4096
-          epochs: 1
+          batch_size: 1024
           heldout_every: 8
+          replay_rollouts: 4
+          updates_per_rollout: 32
   - - clip_range
     - 0.2
   - - ent_coef
@@ -36,10 +37,5 @@
     - - zoo.hooks.batched_env:
           eval_num_envs: 16
           num_envs: 1024
-          task_kwargs:
-            reward_combination: clip
-            reward_scales:
-              feet_stance: 1.0
-              feet_swing: 1.0
   - - vf_coef
     - 1.0
