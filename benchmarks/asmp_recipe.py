@@ -148,6 +148,16 @@ TRIALS = {
               warm_start=str(PAPER_RUNS / "passive_s0" / "ppo" / f"{P}_1"),
               env_kwargs=("privileged_critic:True", ROBOT_MU),
               before="+10M passive_base_s0, +5M passive_s0", what="the paper queue's passive_s0 trained 10M more"),
+        Trial("active_paper_s0_estfit", A, "passive_paper_s0_estfit", steps=2_000_000,
+              warm_start=str(PAPER_RUNS / "active_s0" / "ppo" / f"{A}_1"),
+              env_kwargs=("privileged_critic:True", ROBOT_MU, "reward_scale:-3.0"), params=(FROZEN_POLICY,),
+              before="+10M passive_base_s0, +5M active_s0",
+              what="the paper queue's active_s0, then 2M steps with the policy frozen: only the estimator learns"),
+        Trial("passive_paper_s0_estfit", P, "passive_paper_s0_estfit", steps=2_000_000,
+              warm_start=str(PAPER_RUNS / "passive_s0" / "ppo" / f"{P}_1"),
+              env_kwargs=("privileged_critic:True", ROBOT_MU), params=(FROZEN_POLICY,),
+              before="+10M passive_base_s0, +5M passive_s0",
+              what="the paper queue's passive_s0, then 2M steps with the policy frozen: only the estimator learns"),
     ]
 }  # fmt: skip
 # The from-scratch runs of the setup issue, 10M steps each, tiles, weight −0.3 (label -> partner).
