@@ -197,7 +197,8 @@ def test_vision_evaluation_runs_end_to_end_at_a_tiny_size(dataset, tmp_path):
     assert set(result["rows"]) == {"passive", "oracle", "rgb_floor", "dense_ceiling"}
     for row in result["rows"].values():
         assert np.isfinite(row["rmse"]) and row["overhead_rmse"] > 0
-        assert np.allclose(np.array(row["confusion"]["rows_true_cols_predicted"]).sum(1)[:1], 1.0)
+        confusion = np.array(row["confusion"]["rows_true_cols_predicted"])  # rounded to 3 decimals
+        assert np.allclose(confusion.sum(1)[:1], 1.0, atol=5e-4 * confusion.shape[1])
     assert (tmp_path / "vision.json").is_file() and (tmp_path / "predictions_oracle.png").is_file()
     assert result["inference_images_per_s_320x240"] > 0
 
