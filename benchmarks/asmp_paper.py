@@ -112,10 +112,17 @@ def branches(runs: list[Trial]) -> list[Trial]:
     return [t for t in runs if "_base_" not in t.name]
 
 
+def base_of(trial: Trial, runs: list[Trial]) -> Trial | None:
+    """The base a branch warm-starts from (named by its log folder, or once resolved its run folder)."""
+    return next(
+        (b for b in runs if b.warm_start is None and trial.warm_start in (str(b.log_folder), str(b.run_dir))), None
+    )
+
+
 def resolved(trial: Trial, runs: list[Trial]) -> Trial:
     """A branch with its warm start pointed at its base's newest run folder (a resumed base
     finishes in ``<env>_2``, ...)."""
-    base = next((b for b in runs if b.warm_start is None and str(b.log_folder) == trial.warm_start), None)
+    base = base_of(trial, runs)
     return trial if base is None else replace(trial, warm_start=str(base.run_dir))
 
 
@@ -183,7 +190,7 @@ def run(runs: list[Trial], eval_args: tuple[str, ...] = ()) -> None:
 
 
 def branches_of(base: Trial, runs: list[Trial]) -> list[Trial]:
-    return [t for t in runs if t.warm_start in (str(base.log_folder), str(base.run_dir))]
+    return [t for t in runs if base_of(t, runs) == base]
 
 
 def _variant(trial: Trial) -> str:
@@ -204,8 +211,7 @@ def curve(trial: Trial, runs: list[Trial]) -> list[dict]:
     """The branch's checks after its base's, on the steps of the whole schedule (from the kept runs)."""
     folder = kept(trial)
     report_file = folder / "warm_start.json"
-    base = next((b for b in runs if b.warm_start is None and trial.warm_start in (str(b.log_folder), str(b.run_dir))),
-                None)  # fmt: skip
+    base = base_of(trial, runs)
     if base is None or not report_file.is_file():
         return _checks(folder)
     offset = json.loads(report_file.read_text())["source_timesteps"]
