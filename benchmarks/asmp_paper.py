@@ -152,13 +152,18 @@ def keep(trial: Trial) -> Path:
     if "_base_" in trial.name:  # a base is needed again only by its branches, which are kept themselves
         return folder
     (folder / trial.env).mkdir(exist_ok=True)
-    for name in ("vecnormalize.pkl", "config.yml", "args.yml"):
-        if (src / trial.env / name).is_file():
-            shutil.copy2(src / trial.env / name, folder / trial.env)
+    copy_run_settings(src, folder, trial.env)
     ckpt = torch.load(src / "estimator.pt", map_location="cpu", weights_only=False)
     torch.save(dict(ckpt, optimizer=None), folder / "estimator.pt")  # the optimiser state is 2/3 of the file
     slim_model(src / f"{trial.env}.zip", folder / f"{trial.env}.zip")  # last: its presence marks the run kept
     return folder
+
+
+def copy_run_settings(src: Path, folder: Path, env: str) -> None:
+    """A run folder's ``<env>/`` files that loading needs: normalisation and the zoo's config."""
+    for name in ("vecnormalize.pkl", "config.yml", "args.yml"):
+        if (src / env / name).is_file():
+            shutil.copy2(src / env / name, folder / env)
 
 
 def slim_model(src: Path, dest: Path) -> None:
@@ -369,9 +374,7 @@ def package_agent(trial: Trial, dest: Path, quick: bool = False) -> Path:
     (folder / trial.env).mkdir(parents=True)
     shutil.copy2(src / f"{trial.env}.zip", folder)
     shutil.copy2(src / "estimator.pt", folder)
-    for name in ("vecnormalize.pkl", "config.yml", "args.yml"):
-        if (src / trial.env / name).is_file():
-            shutil.copy2(src / trial.env / name, folder / trial.env)
+    copy_run_settings(src, folder, trial.env)
     (folder / trial.env / "command.txt").write_text("python " + " ".join(trial.command()) + "\n")
     size = ["--num-envs", "4", "--seconds", "2"] if quick else []
     py = [sys.executable, "-m"]
