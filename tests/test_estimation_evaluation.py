@@ -9,11 +9,13 @@ from asmp_envs.estimation.concurrent import EstimationConfig
 from asmp_envs.estimation.estimator import Estimator
 from asmp_envs.estimation.evaluation import (
     EvaluationGrid,
+    Rollout,
     _Histories,
     _spearman,
     compare,
     contact_slip,
     evaluate_agent,
+    falls_by_condition,
     foot_slip_speeds,
     rollout,
 )
@@ -69,6 +71,7 @@ def test_evaluate_agent_reports_both_measures_and_compare_gives_ratios():
     g = res["on_policy"]["grid"]
     assert g["torque_penalty"] < 0 and g["foot_slip_speed"] >= 0 and g["robots"] == 20
     assert set(g["by_roughness"]) == {"0", "0.02"}
+    assert sum(c["falls"] for c in g["falls_by_condition"]) == g["falls_at_mu_ge_0.5"]  # all of GRID's μ ≥ 0.5
     other = dict(res, variant="active")
     other["on_policy"] = {k: dict(v) for k, v in res["on_policy"].items()}
     other["on_policy"]["grid"]["friction_loss"] = res["on_policy"]["grid"]["friction_loss"] / 2
@@ -77,6 +80,20 @@ def test_evaluate_agent_reports_both_measures_and_compare_gives_ratios():
     assert table["active"]["on_policy_grid_friction_loss_ratio"] == pytest.approx(0.5)
     with pytest.raises(ValueError, match="reference"):
         compare({"passive": res}, "nope")
+
+
+def test_falls_are_located_by_condition_and_time():
+    t, n = 10, 4  # 0.1 s per step; robots 0, 1 at μ = 0.5, robots 2, 3 at μ = 2
+    alive = np.ones((t, n), bool)
+    alive[3:, 1] = False  # fell during step 3: alive for 3 steps
+    alive[7:, 2] = False  # its episode ended without a fall (a timeout is not a fall)
+    z = np.zeros((t, n))
+    r = Rollout("roughness 0.02 m", np.array([0.5, 0.5, 2.0, 2.0]), np.full(n, 0.02), z, z, z, alive, alive,
+                z, z, z, fell=np.array([False, True, False, False]))  # fmt: skip
+    grid = EvaluationGrid(frictions=(0.5, 2.0), roughness=(0.02,), robots=2, seconds=1.0)
+    assert falls_by_condition([r], grid) == [{"mu": 0.5, "roughness": 0.02, "falls": 1, "fall_times_s": [0.3]}]
+    r.fell[:] = False
+    assert falls_by_condition([r], grid) == []
 
 
 def test_a_friction_or_roughness_the_env_cannot_make_is_refused_with_the_range():

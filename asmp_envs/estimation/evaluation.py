@@ -205,6 +205,20 @@ def _per_mu(mu: np.ndarray, est: np.ndarray, frictions: tuple[float, ...]) -> li
     return rows
 
 
+def falls_by_condition(rolls: list[Rollout], grid: EvaluationGrid) -> list[dict[str, Any]]:
+    """Where the robots fell: μ, roughness, count and fall times (s) of every condition with a fall."""
+    dt = grid.seconds / max(rolls[0].alive.shape[0], 1)
+    rows = []
+    for r in rolls:
+        for m in grid.frictions:
+            sel = r.fell & np.isclose(r.robot_mu, m)
+            if sel.any():
+                times = r.alive[:, sel].sum(axis=0) * dt  # a robot is alive until the step it fell
+                rows.append({"mu": m, "roughness": float(r.robot_roughness[0]), "falls": int(sel.sum()),
+                             "fall_times_s": [round(float(t), 2) for t in times]})  # fmt: skip
+    return rows
+
+
 HIST_EDGES = {"friction": np.linspace(-3, 3, 61), "roughness": np.linspace(-0.05, 0.05, 51)}
 
 
@@ -252,6 +266,7 @@ def on_policy_metrics(rollouts: list[Rollout], grid: EvaluationGrid) -> dict[str
         )
         if subset == "grid":
             part["falls_at_mu_ge_0.5"] = int(np.sum(fell_mu >= 0.5))
+            part["falls_by_condition"] = falls_by_condition(rolls, grid)
             part["speed_error_by_mu"] = []
             for m in grid.frictions:
                 sel = [np.abs(r.vx - grid.command_vx)[r.alive & np.isclose(r.robot_mu, m)[None]] for r in rolls]
