@@ -132,6 +132,11 @@ def kept(trial: Trial) -> Path:
     return trial.out / "runs" / trial.name / "ppo" / f"{trial.env}_1"
 
 
+def shown(path: Path) -> str:
+    """A path as the result files record it: relative to the repository when inside it."""
+    return str(path.relative_to(ROOT)) if path.is_relative_to(ROOT) else str(path)
+
+
 def is_kept(trial: Trial) -> bool:
     folder = kept(trial)
     if "_base_" in trial.name:
@@ -239,7 +244,7 @@ def summarise(runs: list[Trial]) -> dict:
         ref = _estimation(next(p for p in runs if p.name == t.partner))
         if r is None or ref is None or not is_kept(t):
             continue
-        row = {"seed": t.seed, "run": str(kept(t)), "steps": t.steps, "curve": curve(t, runs)}
+        row = {"seed": t.seed, "run": shown(kept(t)), "steps": t.steps, "curve": curve(t, runs)}
         for measure in ("on_policy", "refit"):
             g, rg = r[measure]["grid"], ref[measure]["grid"]
             for loss in ("friction_loss", "roughness_loss"):

@@ -202,7 +202,7 @@ def train(trial: Trial) -> None:
 
 def evaluate(trial: Trial, extra: tuple[str, ...] = ()) -> None:
     cmd = ["-m", "zoo.evaluate_estimation", str(trial.run_dir), "--labels", trial.name]
-    cmd += ["--out", str(trial.out / "estimation"), *extra]
+    cmd += ["--out", str(trial.out / "estimation"), "--no-summary", *extra]  # the tables come from the run JSONs
     subprocess.run([sys.executable, *cmd], cwd=ROOT, check=True)
 
 

@@ -48,3 +48,18 @@ def test_a_missing_optional_part_names_its_extra():
     for path in [*ROOT.glob("asmp_envs/**/*.py"), *ROOT.glob("zoo/*.py")]:
         used |= set(re.findall(r"require\(\s*\"[\w.]+\",\s*\"(\w+)\"", path.read_text()))
     assert used and used <= extras, used - extras
+
+
+def test_the_result_files_the_drivers_keep_are_not_ignored_by_git():
+    """The drivers keep runs in ``runs/`` folders under ``benchmarks/results`` (what the figures
+    and agents are made from, and what resumes a queue in a later session): git must track them."""
+    if not (ROOT / ".git").exists():
+        pytest.skip("not a git checkout")
+    kept = [
+        "benchmarks/results/asmp/paper/runs/active_s0/ppo/ASMP-Go1-Active-v0_1/ASMP-Go1-Active-v0.zip",
+        "benchmarks/results/asmp/paper/runs/active_s0/ppo/ASMP-Go1-Active-v0_1/estimator.pt",
+        "benchmarks/results/algorithms/runs/ppo_seed0.json",
+        "trained_agents/ppo/ASMP-Go1-Active-v0_1/ASMP-Go1-Active-v0.zip",
+    ]
+    proc = subprocess.run(["git", "check-ignore", "--no-index", *kept], cwd=ROOT, capture_output=True, text=True)
+    assert proc.stdout.strip() == "", f"ignored by git: {proc.stdout}"

@@ -264,6 +264,11 @@ def test_evaluate_estimation_cli_writes_results_ratios_and_figures(active_run, t
     assert (out / "error_histograms.png").is_file() and (out / "friction_estimate_vs_mu.png").is_file()
     proc = run(args, tmp_path, module="zoo.evaluate_estimation")  # kept results are reused
     assert proc.stdout.count("reusing") == 2
+    one = tmp_path / "one"  # a driver's call: the run's JSON, nothing shared with other runs
+    grid = args[args.index("--frictions") : args.index("--out")]
+    run([str(active_run), "--labels", "a", *grid, "--out", str(one), "--no-summary"], tmp_path,
+        module="zoo.evaluate_estimation")  # fmt: skip
+    assert sorted(p.name for p in one.iterdir()) == ["a.json"]
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     bad = subprocess.run(
         [sys.executable, "-m", "zoo.evaluate_estimation", str(active_run), "--frictions", "0.5", "12"],

@@ -10,7 +10,7 @@ constant-terrain worlds (default μ every 0.25 from 0.25 to 3.0 × roughness 0, 
 robots per cell, 20 s at 1 m/s) and on a tiled world; see ``asmp_envs.estimation.evaluation``
 for every convention. Writes ``<out>/<label>.json`` per run (kept: a later call with the same
 grid reuses it unless ``--force``), ``<out>/summary.json`` with ratios to ``--reference``, and
-PNG figures.
+PNG figures (``--no-summary``: the run JSONs only).
 """
 
 from __future__ import annotations
@@ -49,6 +49,9 @@ def main(argv: list[str] | None = None) -> dict:
     p.add_argument("--refit-stride", type=int, default=4, help="use every n-th valid step for the refit")
     p.add_argument("--refit-max-epochs", type=int, default=40)
     p.add_argument("--force", action="store_true", help="recompute runs that already have a result file")
+    p.add_argument("--no-summary", action="store_true",
+                   help="write each run's JSON only (no summary.json, no figures): for drivers that score one run "
+                   "at a time into a shared folder and make their own tables")  # fmt: skip
     args = p.parse_args(argv)
     labels = args.labels or [r.name for r in args.runs]
     if len(labels) != len(args.runs) or len(set(labels)) != len(labels):
@@ -77,6 +80,8 @@ def main(argv: list[str] | None = None) -> dict:
         r.update(run=str(run_dir), model=str(agent.model_path), env_id=agent.env_id, label=label)
         path.write_text(json.dumps(r, indent=1, default=float) + "\n")
         results[label] = r
+    if args.no_summary:
+        return {"table": {}}
     summary = compare(results, args.reference or labels[0])
     summary["command"] = " ".join(["python -m zoo.evaluate_estimation", *(argv if argv is not None else sys.argv[1:])])
     (args.out / "summary.json").write_text(json.dumps(summary, indent=1, default=float) + "\n")
