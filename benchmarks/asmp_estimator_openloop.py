@@ -27,22 +27,17 @@ import torch
 
 from asmp_envs.agents import load_agent
 from asmp_envs.estimation.estimator import load_checkpoint
-from asmp_envs.estimation.evaluation import EvaluationGrid, _Histories, rollout
+from asmp_envs.estimation.evaluation import EvaluationGrid, _Histories, predict_histories, rollout
 
 
 def friction_losses(estimator: torch.nn.Module, rollouts, history_length: int) -> dict[str, float]:
-    se, n, out = 0.0, 0, {}
+    """Mean squared friction error per rollout (every robot, every valid step) and over all."""
+    out, sq = {}, []
     for r in rollouts:
-        d = _Histories([r], history_length, np.arange(r.obs.shape[1]), stride=1)
-        se_r, n_r = 0.0, 0
-        with torch.no_grad():
-            for hist, target in d.all():
-                pred = (estimator(hist) * estimator.target_scale)[:, 0]
-                se_r += float(((pred - target[:, 0]) ** 2).sum())
-                n_r += len(pred)
-        out[r.name] = se_r / n_r
-        se, n = se + se_r, n + n_r
-    out["all"] = se / n
+        pred, target = predict_histories(estimator, _Histories([r], history_length, np.arange(r.obs.shape[1]), 1))
+        sq.append((pred[:, 0] - target[:, 0]) ** 2)
+        out[r.name] = float(sq[-1].mean())
+    out["all"] = float(np.concatenate(sq).mean())
     return out
 
 

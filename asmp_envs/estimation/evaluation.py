@@ -313,6 +313,16 @@ class _Histories:
             yield self.batch(torch.arange(start, min(start + chunk, len(self))))
 
 
+def predict_histories(estimator: Estimator, data: _Histories) -> tuple[np.ndarray, np.ndarray]:
+    """(prediction, target) in physical units for every pair of ``data``."""
+    preds, targets = [], []
+    with torch.no_grad():
+        for hist, target in data.all():
+            preds.append((estimator(hist) * estimator.target_scale).numpy())
+            targets.append(target.numpy())
+    return np.concatenate(preds), np.concatenate(targets)
+
+
 def refit(
     rollouts: list[Rollout],
     history_length: int,
@@ -388,13 +398,7 @@ def refit(
     ):
         if not rolls:
             continue
-        d = _Histories(rolls, history_length, split["test"], 1)
-        preds, targets = [], []
-        with torch.no_grad():
-            for hist, target in d.all():
-                preds.append((est(hist) * scale).numpy())
-                targets.append(target.numpy())
-        pred, target = np.concatenate(preds), np.concatenate(targets)
+        pred, target = predict_histories(est, _Histories(rolls, history_length, split["test"], 1))
         part = _losses(pred, target)
         part["samples"] = int(len(pred))
         err = pred[:, :2] - target[:, :2]
