@@ -22,7 +22,7 @@
   - - hyperparams
     - null
   - - log_folder
-    - logs/paper/active_s0
+    - logs/paper/active_s1
   - - log_interval
     - -1
   - - max_total_trials
@@ -58,7 +58,7 @@
   - - save_replay_buffer
     - false
   - - seed
-    - 0
+    - 1
   - - storage
     - null
   - - study_name

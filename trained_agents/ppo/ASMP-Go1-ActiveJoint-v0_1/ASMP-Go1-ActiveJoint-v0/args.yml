@@ -2,7 +2,7 @@
 - - - algo
     - ppo
   - - conf_file
-    - /work/main/hyperparams/ppo.yml
+    - hyperparams/ppo.yml
   - - device
     - auto
   - - env
@@ -22,7 +22,7 @@
   - - hyperparams
     - null
   - - log_folder
-    - logs/paper/active_joint_s0
+    - logs/paper/active_joint_s2
   - - log_interval
     - -1
   - - max_total_trials
@@ -58,7 +58,7 @@
   - - save_replay_buffer
     - false
   - - seed
-    - 0
+    - 2
   - - storage
     - null
   - - study_name

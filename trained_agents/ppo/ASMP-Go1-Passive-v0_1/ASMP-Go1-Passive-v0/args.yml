@@ -21,7 +21,7 @@
   - - hyperparams
     - null
   - - log_folder
-    - logs/paper/passive_s0
+    - logs/paper/passive_s2
   - - log_interval
     - -1
   - - max_total_trials
@@ -57,7 +57,7 @@
   - - save_replay_buffer
     - false
   - - seed
-    - 0
+    - 2
   - - storage
     - null
   - - study_name
