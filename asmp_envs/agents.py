@@ -48,17 +48,24 @@ class Agent:
         """
         kwargs = {**self.task_kwargs, **overrides}
         env: VecEnv = Go1SB3VecEnv(num_envs=num_envs, seed=seed, info_keys=(), **kwargs)
-        obs_rms = self.obs_rms
         if self.estimation is not None:
-            cfg = dataclasses.replace(self.estimation, privileged_critic=False)
-            env = EstimatorVecEnv(env, cfg, self.estimator)
-            if obs_rms is not None and obs_rms.mean.shape[0] > cfg.obs_dim:
-                obs_rms = copy.deepcopy(obs_rms)
-                obs_rms.mean, obs_rms.var = obs_rms.mean[: cfg.obs_dim], obs_rms.var[: cfg.obs_dim]
+            env = EstimatorVecEnv(env, dataclasses.replace(self.estimation, privileged_critic=False), self.estimator)
+        obs_rms = self.policy_obs_rms()
         if obs_rms is not None:
             env = VecNormalize(env, training=False, norm_obs=True, norm_reward=False, clip_obs=self.clip_obs)
             env.obs_rms = obs_rms
         return env
+
+    def policy_obs_rms(self) -> Any | None:
+        """The normalisation statistics of the policy's observation: a privileged critic's part cut off."""
+        obs_rms = self.obs_rms
+        if obs_rms is None or self.estimation is None:
+            return obs_rms
+        width = dataclasses.replace(self.estimation, privileged_critic=False).obs_dim
+        if obs_rms.mean.shape[0] > width:
+            obs_rms = copy.deepcopy(obs_rms)
+            obs_rms.mean, obs_rms.var = obs_rms.mean[:width], obs_rms.var[:width]
+        return obs_rms
 
 
 def _load_yaml(path: Path) -> dict[str, Any]:

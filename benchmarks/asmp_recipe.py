@@ -39,6 +39,7 @@ CRITIC = (
     "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 1024, 'eval_num_envs': 16, 'privileged_critic': True}}]"
 )
 ROBOT_MU = "friction_source:'robot'"
+ROUGHER = "roughness_levels:[0.03,0.04]"  # with flat tiles: a third each
 FROZEN_POLICY = "learning_rate:0.0"  # PPO's updates move nothing; the estimator has its own optimiser
 
 
@@ -158,6 +159,29 @@ TRIALS = {
               env_kwargs=("privileged_critic:True", ROBOT_MU), params=(FROZEN_POLICY,),
               before="+10M passive_base_s0, +5M passive_s0",
               what="the paper queue's passive_s0, then 2M steps with the policy frozen: only the estimator learns"),
+        # Against the falls, which are all on the evaluation's 4 cm world (the README's falls bullet):
+        # 4M steps more on rougher tiles (flat, 3 cm, 4 cm: 2/3 of the tiles at ≥ 3 cm against 2/5 over
+        # the default flat + 1–4 cm), then the estimator's catch-up with the policy frozen on the default tiles.
+        Trial("active_paper_s0_rough", A, "passive_paper_s0_rough", steps=4_000_000,
+              warm_start=str(PAPER_RUNS / "active_s0" / "ppo" / f"{A}_1"),
+              env_kwargs=("privileged_critic:True", ROBOT_MU, "reward_scale:-3.0", ROUGHER),
+              before="+10M passive_base_s0, +5M active_s0",
+              what="the paper queue's active_s0 trained 4M more on rougher tiles (flat, 3 and 4 cm)"),
+        Trial("passive_paper_s0_rough", P, "passive_paper_s0_rough", steps=4_000_000,
+              warm_start=str(PAPER_RUNS / "passive_s0" / "ppo" / f"{P}_1"),
+              env_kwargs=("privileged_critic:True", ROBOT_MU, ROUGHER),
+              before="+10M passive_base_s0, +5M passive_s0",
+              what="the paper queue's passive_s0 trained 4M more on rougher tiles (flat, 3 and 4 cm)"),
+        Trial("active_paper_s0_rough_estfit", A, "passive_paper_s0_rough_estfit", steps=2_000_000,
+              warm_start=str(LOGS / "active_paper_s0_rough" / "ppo" / f"{A}_1"),
+              env_kwargs=("privileged_critic:True", ROBOT_MU, "reward_scale:-3.0"), params=(FROZEN_POLICY,),
+              before="+10M passive_base_s0, +5M active_s0, +4M active_paper_s0_rough",
+              what="active_paper_s0_rough, then 2M steps on the default tiles with the policy frozen"),
+        Trial("passive_paper_s0_rough_estfit", P, "passive_paper_s0_rough_estfit", steps=2_000_000,
+              warm_start=str(LOGS / "passive_paper_s0_rough" / "ppo" / f"{P}_1"),
+              env_kwargs=("privileged_critic:True", ROBOT_MU), params=(FROZEN_POLICY,),
+              before="+10M passive_base_s0, +5M passive_s0, +4M passive_paper_s0_rough",
+              what="passive_paper_s0_rough, then 2M steps on the default tiles with the policy frozen"),
     ]
 }  # fmt: skip
 # The from-scratch runs of the setup issue, 10M steps each, tiles, weight −0.3 (label -> partner).

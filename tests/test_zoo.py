@@ -306,6 +306,18 @@ def test_train_defaults_and_explicit_flags_win():
         build_argv(["--algo", "qrdqn"])
 
 
+def test_train_records_the_config_relative_to_the_checkout(tmp_path, monkeypatch):
+    from zoo.train import build_argv
+
+    monkeypatch.chdir(ROOT)  # args.yml then names hyperparams/ppo.yml, valid in any clone
+    argv = build_argv([])
+    assert argv[argv.index("-conf") + 1] == str(Path("hyperparams") / "ppo.yml")
+    monkeypatch.chdir(tmp_path)  # trained from elsewhere: the absolute path, which still opens
+    argv = build_argv([])
+    conf = Path(argv[argv.index("-conf") + 1])
+    assert conf.is_absolute() and conf.is_file()
+
+
 ALGO_TINY = {  # what makes each config tiny; the rest is hyperparams/<algo>.yml as committed
     "a2c": ["n_steps:8"],
     "ppo_lstm": ["n_steps:8", "batch_size:64", "n_epochs:1"],

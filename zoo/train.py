@@ -111,6 +111,8 @@ def build_argv(argv: list[str]) -> list[str]:
         conf = HYPERPARAMS / f"{algo}.yml"
         if not conf.is_file():
             raise SystemExit(f"no hyperparameters for --algo {algo}: {conf} does not exist")
+        if conf.is_relative_to(Path.cwd()):  # recorded in args.yml: keep it valid in another checkout
+            conf = conf.relative_to(Path.cwd())
         argv += ["-conf", str(conf)]
     if not _has(argv, "-P", "--progress"):
         argv += ["-P"]
