@@ -15,8 +15,13 @@ from asmp_envs.agents import load_agent
 
 AGENTS = Path(__file__).resolve().parent.parent / "trained_agents"
 SHIPPED = json.loads((AGENTS / "agents.json").read_text())
-IDS = ("ASMP-Go1-NoSE-v0", "ASMP-Go1-Passive-v0", "ASMP-Go1-Active-v0", "ASMP-Go1-ActiveRoughness-v0",
-       "ASMP-Go1-ActiveJoint-v0")
+IDS = (
+    "ASMP-Go1-NoSE-v0",
+    "ASMP-Go1-Passive-v0",
+    "ASMP-Go1-Active-v0",
+    "ASMP-Go1-ActiveRoughness-v0",
+    "ASMP-Go1-ActiveJoint-v0",
+)
 
 
 def test_every_variant_is_shipped_with_what_loading_needs():
