@@ -84,6 +84,16 @@ class Trial:
 
 
 P, A = "ASMP-Go1-Passive-v0", "ASMP-Go1-Active-v0"
+# The recipe of the seeded runs of benchmarks/asmp_paper.py: the critic, one μ per robot, weight −3.
+PAPER_PASSIVE = ("privileged_critic:True", ROBOT_MU)
+PAPER_ACTIVE = (*PAPER_PASSIVE, "reward_scale:-3.0")
+
+
+def run_of(folder: Path, env: str) -> str:
+    """The first PPO run folder of ``env`` under a trial's log folder (or a kept run)."""
+    return str(folder / "ppo" / f"{env}_1")
+
+
 TRIALS = {
     t.name: t
     for t in [
@@ -142,44 +152,44 @@ TRIALS = {
         # The longer pair again, from the seed-0 branches of benchmarks/asmp_paper.py (kept, committed):
         # the same recipe as active_critic_robot_w3 on a base trained from scratch with the critic.
         Trial("active_paper_s0_15m", A, "passive_paper_s0_15m", steps=10_000_000,
-              warm_start=str(PAPER_RUNS / "active_s0" / "ppo" / f"{A}_1"),
-              env_kwargs=("privileged_critic:True", ROBOT_MU, "reward_scale:-3.0"),
+              warm_start=run_of(PAPER_RUNS / "active_s0", A),
+              env_kwargs=PAPER_ACTIVE,
               before="+10M passive_base_s0, +5M active_s0", what="the paper queue's active_s0 trained 10M more"),
         Trial("passive_paper_s0_15m", P, "passive_paper_s0_15m", steps=10_000_000,
-              warm_start=str(PAPER_RUNS / "passive_s0" / "ppo" / f"{P}_1"),
-              env_kwargs=("privileged_critic:True", ROBOT_MU),
+              warm_start=run_of(PAPER_RUNS / "passive_s0", P),
+              env_kwargs=PAPER_PASSIVE,
               before="+10M passive_base_s0, +5M passive_s0", what="the paper queue's passive_s0 trained 10M more"),
         Trial("active_paper_s0_estfit", A, "passive_paper_s0_estfit", steps=2_000_000,
-              warm_start=str(PAPER_RUNS / "active_s0" / "ppo" / f"{A}_1"),
-              env_kwargs=("privileged_critic:True", ROBOT_MU, "reward_scale:-3.0"), params=(FROZEN_POLICY,),
+              warm_start=run_of(PAPER_RUNS / "active_s0", A),
+              env_kwargs=PAPER_ACTIVE, params=(FROZEN_POLICY,),
               before="+10M passive_base_s0, +5M active_s0",
               what="the paper queue's active_s0, then 2M steps with the policy frozen: only the estimator learns"),
         Trial("passive_paper_s0_estfit", P, "passive_paper_s0_estfit", steps=2_000_000,
-              warm_start=str(PAPER_RUNS / "passive_s0" / "ppo" / f"{P}_1"),
-              env_kwargs=("privileged_critic:True", ROBOT_MU), params=(FROZEN_POLICY,),
+              warm_start=run_of(PAPER_RUNS / "passive_s0", P),
+              env_kwargs=PAPER_PASSIVE, params=(FROZEN_POLICY,),
               before="+10M passive_base_s0, +5M passive_s0",
               what="the paper queue's passive_s0, then 2M steps with the policy frozen: only the estimator learns"),
         # Against the falls, which are all on the evaluation's 4 cm world (the README's falls bullet):
         # 4M steps more on rougher tiles (flat, 3 cm, 4 cm: 2/3 of the tiles at ≥ 3 cm against 2/5 over
         # the default flat + 1–4 cm), then the estimator's catch-up with the policy frozen on the default tiles.
         Trial("active_paper_s0_rough", A, "passive_paper_s0_rough", steps=4_000_000,
-              warm_start=str(PAPER_RUNS / "active_s0" / "ppo" / f"{A}_1"),
-              env_kwargs=("privileged_critic:True", ROBOT_MU, "reward_scale:-3.0", ROUGHER),
+              warm_start=run_of(PAPER_RUNS / "active_s0", A),
+              env_kwargs=(*PAPER_ACTIVE, ROUGHER),
               before="+10M passive_base_s0, +5M active_s0",
               what="the paper queue's active_s0 trained 4M more on rougher tiles (flat, 3 and 4 cm)"),
         Trial("passive_paper_s0_rough", P, "passive_paper_s0_rough", steps=4_000_000,
-              warm_start=str(PAPER_RUNS / "passive_s0" / "ppo" / f"{P}_1"),
-              env_kwargs=("privileged_critic:True", ROBOT_MU, ROUGHER),
+              warm_start=run_of(PAPER_RUNS / "passive_s0", P),
+              env_kwargs=(*PAPER_PASSIVE, ROUGHER),
               before="+10M passive_base_s0, +5M passive_s0",
               what="the paper queue's passive_s0 trained 4M more on rougher tiles (flat, 3 and 4 cm)"),
         Trial("active_paper_s0_rough_estfit", A, "passive_paper_s0_rough_estfit", steps=2_000_000,
-              warm_start=str(LOGS / "active_paper_s0_rough" / "ppo" / f"{A}_1"),
-              env_kwargs=("privileged_critic:True", ROBOT_MU, "reward_scale:-3.0"), params=(FROZEN_POLICY,),
+              warm_start=run_of(LOGS / "active_paper_s0_rough", A),
+              env_kwargs=PAPER_ACTIVE, params=(FROZEN_POLICY,),
               before="+10M passive_base_s0, +5M active_s0, +4M active_paper_s0_rough",
               what="active_paper_s0_rough, then 2M steps on the default tiles with the policy frozen"),
         Trial("passive_paper_s0_rough_estfit", P, "passive_paper_s0_rough_estfit", steps=2_000_000,
-              warm_start=str(LOGS / "passive_paper_s0_rough" / "ppo" / f"{P}_1"),
-              env_kwargs=("privileged_critic:True", ROBOT_MU), params=(FROZEN_POLICY,),
+              warm_start=run_of(LOGS / "passive_paper_s0_rough", P),
+              env_kwargs=PAPER_PASSIVE, params=(FROZEN_POLICY,),
               before="+10M passive_base_s0, +5M passive_s0, +4M passive_paper_s0_rough",
               what="passive_paper_s0_rough, then 2M steps on the default tiles with the policy frozen"),
     ]
