@@ -35,6 +35,7 @@ LOGS = Path("logs/recipe")
 PASSIVE_10M = "logs/asmp/ppo/ASMP-Go1-Passive-v0_1"  # walked at 4.02M, trained to 10M (setup README)
 PASSIVE_CRITIC_10M = "logs/asmp_critic/ppo/ASMP-Go1-Passive-v0_1"
 PAPER_RUNS = Path("benchmarks/results/asmp/paper/runs")  # kept runs of benchmarks/asmp_paper.py
+PAPER_LOGS = Path("logs/paper")  # its log folders, with the bases (not kept: trained again if gone)
 CRITIC = (
     "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 1024, 'eval_num_envs': 16, 'privileged_critic': True}}]"
 )
@@ -192,6 +193,26 @@ TRIALS = {
               env_kwargs=PAPER_PASSIVE, params=(FROZEN_POLICY,),
               before="+10M passive_base_s0, +5M passive_s0, +4M passive_paper_s0_rough",
               what="passive_paper_s0_rough, then 2M steps on the default tiles with the policy frozen"),
+        # The reward's form, on three seeds: the paper queue's Active-SE branches again from the same bases
+        # (logs/paper/, the same 5M steps and walk checks), with the log-ratio error in place of the
+        # squared one (asmp_envs.estimation.concurrent); compared with the queue's Passive-SE branches.
+        # Weight −6: on the Passive-SE branches' estimates (evaluation grid) the mean log error is half the
+        # mean squared one (0.27 against 0.54), so −6 starts at the squared form's −3 mean penalty.
+        *[Trial(f"active_log_s{s}", A, f"paper/passive_s{s}", warm_start=run_of(PAPER_LOGS / f"passive_base_s{s}", P),
+                env_kwargs=(*PAPER_PASSIVE, "reward_scale:-6.0", "reward_form:'log'"), seed=s, walk_checks=1_000_000,
+                before=f"+10M passive_base_s{s}", what=f"as paper/active_s{s}, the reward's log form, weight −6")
+          for s in (0, 1, 2)],
+        # Rougher tiles from the start: the paper queue's schedule (10M base with the critic, then 5M branches)
+        # with two thirds of the tiles at >= 3 cm in every stage, against the falls on the 4 cm world.
+        Trial("passive_rough_base_s0", P, "passive_rough_base_s0", steps=10_000_000, warm_start=None,
+              env_kwargs=("privileged_critic:True", ROUGHER), walk_checks=1_000_000,
+              what="Passive-SE from scratch with the critic on rougher tiles (flat, 3 and 4 cm)"),
+        Trial("passive_roughbase_s0", P, "passive_roughbase_s0", warm_start=run_of(LOGS / "passive_rough_base_s0", P),
+              env_kwargs=(*PAPER_PASSIVE, ROUGHER), walk_checks=1_000_000, before="+10M passive_rough_base_s0",
+              what="the recipe's Passive-SE branch, rougher tiles in base and branch"),
+        Trial("active_roughbase_s0", A, "passive_roughbase_s0", warm_start=run_of(LOGS / "passive_rough_base_s0", P),
+              env_kwargs=(*PAPER_ACTIVE, ROUGHER), walk_checks=1_000_000, before="+10M passive_rough_base_s0",
+              what="the recipe's Active-SE branch, rougher tiles in base and branch"),
     ]
 }  # fmt: skip
 # The from-scratch runs of the setup issue, 10M steps each, tiles, weight −0.3 (label -> partner).
@@ -242,6 +263,8 @@ def evaluate(trial: Trial, extra: tuple[str, ...] = ()) -> None:
 
 def _row(name: str, label: str, partner: str, what: str, folder: Path, steps: str, minutes: str) -> str | None:
     path, ref_path = folder / f"{label}.json", folder / f"{partner}.json"
+    if partner.startswith("paper/"):  # a run of benchmarks/asmp_paper.py
+        ref_path = ROOT / PAPER_RUNS.parent / "estimation" / f"{partner.removeprefix('paper/')}.json"
     if not path.is_file() or not ref_path.is_file():
         return None
     r, ref = json.loads(path.read_text()), json.loads(ref_path.read_text())

@@ -29,9 +29,25 @@ def test_estimation_reward_formula_on_hand_made_values():
     np.testing.assert_allclose(estimation_error(est, tgt, ("friction",)), [0.25, 2.25])
     np.testing.assert_allclose(estimation_error(est, tgt, ("friction", "roughness")), [1.25, 2.25])
     sq = EstimationConfig("active", ("friction",))
-    np.testing.assert_allclose(estimation_reward(np.array([0.25, 2.25]), sq), [-0.075, -0.675])
+    np.testing.assert_allclose(estimation_reward(est, tgt, sq), [-0.075, -0.675])
     ex = EstimationConfig("active", ("friction",), reward_scale=2.0, reward_form="exp", reward_sigma=0.5)
-    np.testing.assert_allclose(estimation_reward(np.array([0.25]), ex), [2.0 * np.exp(-0.5)])
+    np.testing.assert_allclose(estimation_reward(est, tgt, ex), 2.0 * np.exp([-0.5, -4.5]))
+    lg = EstimationConfig("active", ("friction", "roughness"), reward_scale=-3.0, reward_form="log")
+    expected = np.log([1.6 / 1.1, 0.6 / 2.1]) ** 2 + np.log([0.04 / 0.02, 1.0]) ** 2  # offsets 0.1 and 0.01
+    np.testing.assert_allclose(estimation_reward(est, tgt, lg), -3.0 * expected)
+
+
+def test_log_form_weighs_relative_errors_alike_across_friction():
+    est, tgt = np.zeros((3, 7)), np.zeros((3, 7))
+    tgt[:, 0] = [0.5, 1.5, 3.0]
+    est[:, 0] = 0.9 * tgt[:, 0]  # 10 % under at every μ
+    lg = EstimationConfig("active", ("friction",), reward_scale=-1.0, reward_form="log")
+    sq = EstimationConfig("active", ("friction",), reward_scale=-1.0)
+    r_log, r_sq = estimation_reward(est, tgt, lg), estimation_reward(est, tgt, sq)
+    assert r_sq[2] / r_sq[0] == pytest.approx(36.0)  # the squared form pays 36x more at μ = 3
+    assert 0.6 < r_log[0] / r_log[2] < 1.0  # the log form nearly alike (the offset 0.1 lowers small μ's)
+    est[:, 0] = -1.0  # a negative estimate counts as 0: finite
+    assert np.isfinite(estimation_reward(est, tgt, lg)).all()
 
 
 def test_active_reward_puts_the_estimation_term_inside_the_combination():

@@ -12,7 +12,10 @@ wrapper (``gym.make("ASMP-Go1-Active-v0")``). Variants (the paper's Section 3):
 
 Estimation reward (Appendix Table 1, the default ``form="squared"``):
 ``r_est = w · Σ_{p in targets} ((e_p − ê_p) / s_p)²`` with w = −0.3 and s_p the fixed target scale;
-the bounded form of Section 2.1 (``form="exp"``) is ``r_est = c · exp(−Σ_p ((e_p − ê_p)/s_p)² / σ)``.
+the bounded form of Section 2.1 (``form="exp"``) is ``r_est = c · exp(−Σ_p ((e_p − ê_p)/s_p)² / σ)``;
+ours, ``form="log"``, is ``r_est = w · Σ_p log((e_p + o_p) / (ê_p + o_p))²``: a relative error, so that
+missing μ = 3 by 10 % costs about what missing μ = 0.5 by 10 % does (the squared form pays most for the high
+μ that a walking foot can hardly tell apart; o_p keeps the log finite at ê = 0 and on flat ground).
 Like every task term it is multiplied by dt and joins the task's reward combination by the sign
 of its value (the squared form is negative, so it goes inside walk-these-ways' exp(Σ negative / 0.02)).
 """
@@ -28,7 +31,8 @@ from asmp_envs.tasks.locomotion import OBS_DIM, combine_rewards
 
 VARIANTS = ("nose", "passive", "active", "oracle")
 TARGETABLE = ("friction", "roughness")
-REWARD_FORMS = ("squared", "exp")
+REWARD_FORMS = ("squared", "exp", "log")
+LOG_OFFSETS = {"friction": 0.1, "roughness": 0.01}  # o_p of the log form, in the target's units
 
 
 @dataclass(frozen=True)
@@ -132,8 +136,19 @@ def estimation_error(estimate: np.ndarray, target: np.ndarray, names: tuple[str,
     return np.sum(((estimate[:, idx] - target[:, idx]) / scale) ** 2, axis=1)
 
 
-def estimation_reward(err: np.ndarray, cfg: EstimationConfig) -> np.ndarray:
-    """The unscaled-by-dt estimation reward of ``err`` (normalised squared error)."""
+def log_ratio_error(estimate: np.ndarray, target: np.ndarray, names: tuple[str, ...]) -> np.ndarray:
+    """Σ over ``names`` of log((e + o) / (ê + o))², (N,); negative estimates count as 0."""
+    idx = [OUTPUT_NAMES.index(n) for n in names]
+    off = np.array([LOG_OFFSETS[n] for n in names])
+    ratio = (np.maximum(target[:, idx], 0) + off) / (np.maximum(estimate[:, idx], 0) + off)
+    return np.sum(np.log(ratio) ** 2, axis=1)
+
+
+def estimation_reward(estimate: np.ndarray, target: np.ndarray, cfg: EstimationConfig) -> np.ndarray:
+    """The unscaled-by-dt estimation reward of the targeted parameters, in ``cfg.reward_form``."""
+    if cfg.reward_form == "log":
+        return cfg.reward_scale * log_ratio_error(estimate, target, cfg.targets)
+    err = estimation_error(estimate, target, cfg.targets)
     if cfg.reward_form == "squared":
         return cfg.reward_scale * err
     return cfg.reward_scale * np.exp(-err / cfg.reward_sigma)
@@ -251,7 +266,7 @@ class ConcurrentEstimation:
         }
         if not self.cfg.rewarded:
             return target, None, extra
-        r_est = estimation_reward(err, self.cfg) * dt
+        r_est = estimation_reward(self.estimate, target, self.cfg) * dt
         extra["reward_estimation"] = r_est
         scaled = {k[len("reward_") :]: v for k, v in info.items() if k.startswith("reward_")}
         scaled["estimation"] = r_est
