@@ -95,6 +95,9 @@ def run_of(folder: Path, env: str) -> str:
     return str(folder / "ppo" / f"{env}_1")
 
 
+ROUGH_BASE = run_of(LOGS / "passive_rough_base_s0", P)  # trial passive_rough_base_s0's run
+
+
 TRIALS = {
     t.name: t
     for t in [
@@ -207,12 +210,15 @@ TRIALS = {
         Trial("passive_rough_base_s0", P, "passive_rough_base_s0", steps=10_000_000, warm_start=None,
               env_kwargs=("privileged_critic:True", ROUGHER), walk_checks=1_000_000,
               what="Passive-SE from scratch with the critic on rougher tiles (flat, 3 and 4 cm)"),
-        Trial("passive_roughbase_s0", P, "passive_roughbase_s0", warm_start=run_of(LOGS / "passive_rough_base_s0", P),
+        Trial("passive_roughbase_s0", P, "passive_roughbase_s0", warm_start=ROUGH_BASE,
               env_kwargs=(*PAPER_PASSIVE, ROUGHER), walk_checks=1_000_000, before="+10M passive_rough_base_s0",
               what="the recipe's Passive-SE branch, rougher tiles in base and branch"),
-        Trial("active_roughbase_s0", A, "passive_roughbase_s0", warm_start=run_of(LOGS / "passive_rough_base_s0", P),
+        Trial("active_roughbase_s0", A, "passive_roughbase_s0", warm_start=ROUGH_BASE,
               env_kwargs=(*PAPER_ACTIVE, ROUGHER), walk_checks=1_000_000, before="+10M passive_rough_base_s0",
               what="the recipe's Active-SE branch, rougher tiles in base and branch"),
+        Trial("active_roughbase_log_s0", A, "passive_roughbase_s0", warm_start=ROUGH_BASE,
+              env_kwargs=(*PAPER_PASSIVE, "reward_scale:-6.0", "reward_form:'log'", ROUGHER), walk_checks=1_000_000,
+              before="+10M passive_rough_base_s0", what="as active_roughbase_s0 with the reward's log form, weight −6"),
     ]
 }  # fmt: skip
 # The from-scratch runs of the setup issue, 10M steps each, tiles, weight −0.3 (label -> partner).
