@@ -42,6 +42,11 @@ CRITIC = (
 ROBOT_MU = "friction_source:'robot'"
 ROUGHER = "roughness_levels:[0.03,0.04]"  # with flat tiles: a third each
 FROZEN_POLICY = "learning_rate:0.0"  # PPO's updates move nothing; the estimator has its own optimiser
+# The concurrent estimator with 4x the Adam steps per rollout of hyperparams/ppo.yml (128 against 32).
+ESTIMATOR_4X = (
+    "callback:[{'asmp_envs.estimation.training.EstimatorCallback': "
+    "{'updates_per_rollout': 128, 'batch_size': 1024, 'replay_rollouts': 4, 'heldout_every': 8}}]"
+)
 
 
 @dataclass(frozen=True)
@@ -219,6 +224,15 @@ TRIALS = {
         Trial("active_roughbase_log_s0", A, "passive_roughbase_s0", warm_start=ROUGH_BASE,
               env_kwargs=(*PAPER_PASSIVE, "reward_scale:-6.0", "reward_form:'log'", ROUGHER), walk_checks=1_000_000,
               before="+10M passive_rough_base_s0", what="as active_roughbase_s0 with the reward's log form, weight −6"),
+        # The concurrent estimator's lag (its own loss well above a refit's on the same behaviour): the pair
+        # of seed 0 again with 4x the estimator's Adam steps per rollout, for both policies.
+        Trial("passive_est4x_s0", P, "passive_est4x_s0", warm_start=run_of(PAPER_LOGS / "passive_base_s0", P),
+              env_kwargs=PAPER_PASSIVE, params=(ESTIMATOR_4X,), walk_checks=1_000_000, before="+10M passive_base_s0",
+              what="as paper/passive_s0, the estimator 128 Adam steps per rollout (not 32)"),
+        Trial("active_log_est4x_s0", A, "passive_est4x_s0", warm_start=run_of(PAPER_LOGS / "passive_base_s0", P),
+              env_kwargs=(*PAPER_PASSIVE, "reward_scale:-6.0", "reward_form:'log'"), params=(ESTIMATOR_4X,),
+              walk_checks=1_000_000, before="+10M passive_base_s0",
+              what="as active_log_s0, the estimator 128 Adam steps per rollout (not 32)"),
     ]
 }  # fmt: skip
 # The from-scratch runs of the setup issue, 10M steps each, tiles, weight −0.3 (label -> partner).
