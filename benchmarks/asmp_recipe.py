@@ -42,6 +42,7 @@ CRITIC = (
 ROBOT_MU = "friction_source:'robot'"
 ROUGHER = "roughness_levels:[0.03,0.04]"  # with flat tiles: a third each
 FROZEN_POLICY = "learning_rate:0.0"  # PPO's updates move nothing; the estimator has its own optimiser
+FEET_CLEARANCE = "reward_scales:{'feet_clearance':-30.0}"  # walk-these-ways' swing-height term
 # The concurrent estimator with 4x the Adam steps per rollout of hyperparams/ppo.yml (128 against 32).
 ESTIMATOR_4X = (
     "callback:[{'asmp_envs.estimation.training.EstimatorCallback': "
@@ -233,6 +234,15 @@ TRIALS = {
               env_kwargs=(*PAPER_PASSIVE, "reward_scale:-6.0", "reward_form:'log'"), params=(ESTIMATOR_4X,),
               walk_checks=1_000_000, before="+10M passive_base_s0",
               what="as active_log_s0, the estimator 128 Adam steps per rollout (not 32)"),
+        # Against the trips on 4 cm bumps at high μ: walk-these-ways' swing-height term (feet_clearance,
+        # its scale −30; the paper's reward has none), switched on for both branches of seed 0.
+        Trial("passive_clear_s0", P, "passive_clear_s0", warm_start=run_of(PAPER_LOGS / "passive_base_s0", P),
+              env_kwargs=(*PAPER_PASSIVE, FEET_CLEARANCE), walk_checks=1_000_000, before="+10M passive_base_s0",
+              what="as paper/passive_s0, with the feet_clearance term (−30)"),
+        Trial("active_log_clear_s0", A, "passive_clear_s0", warm_start=run_of(PAPER_LOGS / "passive_base_s0", P),
+              env_kwargs=(*PAPER_PASSIVE, "reward_scale:-6.0", "reward_form:'log'", FEET_CLEARANCE),
+              walk_checks=1_000_000, before="+10M passive_base_s0",
+              what="as active_log_s0, with the feet_clearance term (−30)"),
     ]
 }  # fmt: skip
 # The from-scratch runs of the setup issue, 10M steps each, tiles, weight −0.3 (label -> partner).
