@@ -10,6 +10,7 @@ from stable_baselines3.common.env_checker import check_env as sb3_check_env
 
 from asmp_envs.envs import Go1Env, Go1SB3VecEnv, Go1VectorEnv
 from asmp_envs.registration import BASE_TASKS
+from asmp_envs.sim import go1
 from asmp_envs.tasks.config import DEFAULT_REWARD_SCALES, TaskConfig
 from asmp_envs.tasks.locomotion import OBS_DIM, Go1TerrainTask, combine_rewards
 
@@ -79,7 +80,8 @@ def test_batched_env_matches_single_envs():
 def test_every_reward_term_fires_in_a_random_rollout_and_total_is_the_combination():
     fired = dict.fromkeys(DEFAULT_REWARD_SCALES, False)
     for combination in ("positive_exp", "sum", "clip"):
-        task = Go1TerrainTask(64, TaskConfig(reward_combination=combination, **SMALL))
+        scales = {"feet_clearance": -30.0}  # off by default; on here so that it can fire
+        task = Go1TerrainTask(64, TaskConfig(reward_combination=combination, reward_scales=scales, **SMALL))
         task.seed(range(64), [np.random.default_rng(i) for i in range(64)])
         task.reset()
         rng = np.random.default_rng(0)
@@ -424,3 +426,21 @@ def copy_render_shape(env) -> tuple:
         return clone.render().shape
     finally:
         clone.close()
+
+
+def test_feet_clearance_term_is_the_swing_height_error():
+    task = Go1TerrainTask(2, TaskConfig(**SMALL))
+    task.seed(range(2), [np.random.default_rng(i) for i in range(2)])
+    task.reset()
+    task.gait_phase[:] = 0.75  # FR and RL at mid-swing (lift 1), FL and RR at mid-stance (lift 0)
+    k = task._kinematics()
+    phase, kappa = task.desired_contact()
+    assert np.allclose(phase[:, [0, 3]], 0.75) and np.allclose(phase[:, [1, 2]], 0.25)
+    z = k["foot_pos"][..., 2]
+    target = np.where(np.isclose(phase, 0.75), task.cfg.foot_clearance_height, 0.0) + go1.FOOT_RADIUS
+    expected = np.sum((1 - kappa) * (target - z) ** 2, axis=1)
+    term = task._reward_terms(k)["feet_clearance"]
+    np.testing.assert_allclose(term, expected, rtol=1e-12)
+    assert np.all(term > 2 * 0.05**2)  # the feet rest on the ground: most of the apex, on two feet
+    _, _, _, _, info = task.step(np.zeros((2, 12)))
+    assert np.all(info["reward_feet_clearance"] == 0)  # weight 0 by default: the paper's reward unchanged

@@ -90,6 +90,11 @@ class Go1Env(gym.Env):
     | orientation | ‖g_xy‖², g the projected gravity | −5.0 |
     | action_rate | ‖a_t − a_{t−1}‖² | −0.1 |
     | action_smoothness | ‖a_t − 2a_{t−1} + a_{t−2}‖² | −0.1 |
+    | feet_clearance | Σ_feet (1 − κ) · (h · l(φ) + r_foot − z_foot)², l rising 0 → 1 → 0 over the swing | 0 (off) |
+
+    ``feet_clearance`` is not in the paper's table: walk-these-ways' ``feet_clearance_cmd_linear``
+    (its scale −30), with h = ``foot_clearance_height`` (0.08 m) and z_foot the foot centre's world
+    height (the terrain is centred on z = 0), switched on with ``reward_scales={"feet_clearance": -30}``.
 
     κ is the desired contact state of each foot: with φ the foot's clock phase (offsets FR 0,
     FL 0.5, RR 0.5, RL 0: a trot), remapped so that stance is φ ∈ [0, 0.5),

@@ -30,6 +30,8 @@ DEFAULT_REWARD_SCALES: dict[str, float] = {
     "orientation": -5.0,
     "action_rate": -0.1,
     "action_smoothness": -0.1,
+    # Not in the paper's table, off by default: walk-these-ways' feet_clearance_cmd_linear (its scale -30).
+    "feet_clearance": 0.0,
 }
 REWARD_COMBINATIONS = ("positive_exp", "sum", "clip")
 FRICTION_SOURCES = ("uniform", "robot", "type")
@@ -79,6 +81,7 @@ class TaskConfig:
     tracking_sigma_ang: float = 0.25
     foot_force_sigma: float = 100.0
     foot_vel_sigma: float = 10.0
+    foot_clearance_height: float = 0.08  # m, the feet_clearance term's swing apex (walk-these-ways' trot: 0.08)
     soft_joint_limit: float = 0.9
     # commands
     command_vx_range: tuple[float, float] = (-1.0, 1.5)
@@ -121,7 +124,7 @@ class TaskConfig:
         for name in (
             "tile_size", "action_scale", "gait_frequency", "gait_kappa", "negative_reward_sigma",
             "tracking_sigma_lin", "tracking_sigma_ang", "foot_force_sigma", "foot_vel_sigma",
-            "command_resample_s", "episode_length_s", "fall_tilt",
+            "command_resample_s", "episode_length_s", "fall_tilt", "foot_clearance_height",
         ):  # fmt: skip
             if not float(getattr(self, name)) > 0:
                 raise ValueError(f"{name} must be > 0, got {getattr(self, name)}")

@@ -449,7 +449,10 @@ class Go1TerrainTask:
         """Unscaled reward terms, one (N,) array each. Formulas: see Go1Env's docstring."""
         cfg = self.cfg
         cmd = self.command
-        _, kappa = self.desired_contact()
+        phase, kappa = self.desired_contact()
+        # swing height target: 0 in stance, the apex at mid-swing, + the foot radius (the sensor is at its centre)
+        lift = 1 - np.abs(1 - 2 * np.clip(2 * phase - 1, 0, 1))
+        target_z = cfg.foot_clearance_height * lift + go1.FOOT_RADIUS
         q, qd = k["joint_pos"], k["joint_vel"]
         force = k["foot_force"]
         foot_v2 = np.sum(k["foot_vel"] ** 2, axis=-1)
@@ -470,6 +473,7 @@ class Go1TerrainTask:
             "orientation": np.sum(k["gravity"][:, :2] ** 2, axis=1),
             "action_rate": np.sum((self.action - self.last_action) ** 2, axis=1),
             "action_smoothness": np.sum((self.action - 2 * self.last_action + self.last_last_action) ** 2, axis=1),
+            "feet_clearance": np.sum((1 - kappa) * (target_z - k["foot_pos"][..., 2]) ** 2, axis=1),
         }
 
     def _observe(self, ids: np.ndarray | None, k: dict | None = None) -> np.ndarray:
