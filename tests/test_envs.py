@@ -139,7 +139,7 @@ def test_gait_terms_are_penalties_that_land_in_the_negative_group():
     assert (k["foot_force"] > 10).all()
     # robot 0: every foot should swing (κ = 0) yet carries force; robot 1: every foot should
     # stand (κ = 1), so force costs nothing, and its feet are given a velocity
-    task.desired_contact = lambda phase=None: (None, np.stack([np.zeros(4), np.ones(4)]))
+    task.desired_contact = lambda phase=None: (np.full((2, 4), 0.25), np.stack([np.zeros(4), np.ones(4)]))
     k["foot_vel"] = np.zeros((2, 4, 3))
     k["foot_vel"][1, :, 2] = 2.0  # vertical foot speed counts too (walk-these-ways' 3-D norm)
     terms = task._reward_terms(k)
