@@ -94,6 +94,9 @@ P, A = "ASMP-Go1-Passive-v0", "ASMP-Go1-Active-v0"
 # The recipe of the seeded runs of benchmarks/asmp_paper.py: the critic, one μ per robot, weight −3.
 PAPER_PASSIVE = ("privileged_critic:True", ROBOT_MU)
 PAPER_ACTIVE = (*PAPER_PASSIVE, "reward_scale:-3.0")
+# The same with the estimation reward's log form; −6: on the Passive-SE branches' estimates the mean log
+# error is half the mean squared one (0.27 against 0.54), so −6 starts at the squared form's −3 penalty.
+LOG_ACTIVE = (*PAPER_PASSIVE, "reward_scale:-6.0", "reward_form:'log'")
 
 
 def run_of(folder: Path, env: str) -> str:
@@ -102,6 +105,7 @@ def run_of(folder: Path, env: str) -> str:
 
 
 ROUGH_BASE = run_of(LOGS / "passive_rough_base_s0", P)  # trial passive_rough_base_s0's run
+BASE_S0 = run_of(PAPER_LOGS / "passive_base_s0", P)  # the paper queue's seed-0 Passive-SE base
 
 
 TRIALS = {
@@ -205,10 +209,8 @@ TRIALS = {
         # The reward's form, on three seeds: the paper queue's Active-SE branches again from the same bases
         # (logs/paper/, the same 5M steps and walk checks), with the log-ratio error in place of the
         # squared one (asmp_envs.estimation.concurrent); compared with the queue's Passive-SE branches.
-        # Weight −6: on the Passive-SE branches' estimates (evaluation grid) the mean log error is half the
-        # mean squared one (0.27 against 0.54), so −6 starts at the squared form's −3 mean penalty.
         *[Trial(f"active_log_s{s}", A, f"paper/passive_s{s}", warm_start=run_of(PAPER_LOGS / f"passive_base_s{s}", P),
-                env_kwargs=(*PAPER_PASSIVE, "reward_scale:-6.0", "reward_form:'log'"), seed=s, walk_checks=1_000_000,
+                env_kwargs=LOG_ACTIVE, seed=s, walk_checks=1_000_000,
                 before=f"+10M passive_base_s{s}", what=f"as paper/active_s{s}, the reward's log form, weight −6")
           for s in (0, 1, 2)],
         # Rougher tiles from the start: the paper queue's schedule (10M base with the critic, then 5M branches)
@@ -223,24 +225,24 @@ TRIALS = {
               env_kwargs=(*PAPER_ACTIVE, ROUGHER), walk_checks=1_000_000, before="+10M passive_rough_base_s0",
               what="the recipe's Active-SE branch, rougher tiles in base and branch"),
         Trial("active_roughbase_log_s0", A, "passive_roughbase_s0", warm_start=ROUGH_BASE,
-              env_kwargs=(*PAPER_PASSIVE, "reward_scale:-6.0", "reward_form:'log'", ROUGHER), walk_checks=1_000_000,
+              env_kwargs=(*LOG_ACTIVE, ROUGHER), walk_checks=1_000_000,
               before="+10M passive_rough_base_s0", what="as active_roughbase_s0 with the reward's log form, weight −6"),
         # The concurrent estimator's lag (its own loss well above a refit's on the same behaviour): the pair
         # of seed 0 again with 4x the estimator's Adam steps per rollout, for both policies.
-        Trial("passive_est4x_s0", P, "passive_est4x_s0", warm_start=run_of(PAPER_LOGS / "passive_base_s0", P),
+        Trial("passive_est4x_s0", P, "passive_est4x_s0", warm_start=BASE_S0,
               env_kwargs=PAPER_PASSIVE, params=(ESTIMATOR_4X,), walk_checks=1_000_000, before="+10M passive_base_s0",
               what="as paper/passive_s0, the estimator 128 Adam steps per rollout (not 32)"),
-        Trial("active_log_est4x_s0", A, "passive_est4x_s0", warm_start=run_of(PAPER_LOGS / "passive_base_s0", P),
-              env_kwargs=(*PAPER_PASSIVE, "reward_scale:-6.0", "reward_form:'log'"), params=(ESTIMATOR_4X,),
+        Trial("active_log_est4x_s0", A, "passive_est4x_s0", warm_start=BASE_S0,
+              env_kwargs=LOG_ACTIVE, params=(ESTIMATOR_4X,),
               walk_checks=1_000_000, before="+10M passive_base_s0",
               what="as active_log_s0, the estimator 128 Adam steps per rollout (not 32)"),
         # Against the trips on 4 cm bumps at high μ: walk-these-ways' swing-height term (feet_clearance,
         # its scale −30; the paper's reward has none), switched on for both branches of seed 0.
-        Trial("passive_clear_s0", P, "passive_clear_s0", warm_start=run_of(PAPER_LOGS / "passive_base_s0", P),
+        Trial("passive_clear_s0", P, "passive_clear_s0", warm_start=BASE_S0,
               env_kwargs=(*PAPER_PASSIVE, FEET_CLEARANCE), walk_checks=1_000_000, before="+10M passive_base_s0",
               what="as paper/passive_s0, with the feet_clearance term (−30)"),
-        Trial("active_log_clear_s0", A, "passive_clear_s0", warm_start=run_of(PAPER_LOGS / "passive_base_s0", P),
-              env_kwargs=(*PAPER_PASSIVE, "reward_scale:-6.0", "reward_form:'log'", FEET_CLEARANCE),
+        Trial("active_log_clear_s0", A, "passive_clear_s0", warm_start=BASE_S0,
+              env_kwargs=(*LOG_ACTIVE, FEET_CLEARANCE),
               walk_checks=1_000_000, before="+10M passive_base_s0",
               what="as active_log_s0, with the feet_clearance term (−30)"),
     ]
