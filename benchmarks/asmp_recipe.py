@@ -237,14 +237,17 @@ TRIALS = {
               walk_checks=1_000_000, before="+10M passive_base_s0",
               what="as active_log_s0, the estimator 128 Adam steps per rollout (not 32)"),
         # Against the trips on 4 cm bumps at high μ: walk-these-ways' swing-height term (feet_clearance,
-        # its scale −30; the paper's reward has none), switched on for both branches of seed 0.
-        Trial("passive_clear_s0", P, "passive_clear_s0", warm_start=BASE_S0,
-              env_kwargs=(*PAPER_PASSIVE, FEET_CLEARANCE), walk_checks=1_000_000, before="+10M passive_base_s0",
-              what="as paper/passive_s0, with the feet_clearance term (−30)"),
-        Trial("active_log_clear_s0", A, "passive_clear_s0", warm_start=BASE_S0,
-              env_kwargs=(*LOG_ACTIVE, FEET_CLEARANCE),
-              walk_checks=1_000_000, before="+10M passive_base_s0",
-              what="as active_log_s0, with the feet_clearance term (−30)"),
+        # its scale −30; the paper's reward has none), switched on for both branches, on three seeds.
+        *[t for s in (0, 1, 2) for t in (
+            Trial(f"passive_clear_s{s}", P, f"passive_clear_s{s}",
+                  warm_start=run_of(PAPER_LOGS / f"passive_base_s{s}", P), seed=s,
+                  env_kwargs=(*PAPER_PASSIVE, FEET_CLEARANCE), walk_checks=1_000_000, before=f"+10M passive_base_s{s}",
+                  what=f"as paper/passive_s{s}, with the feet_clearance term (−30)"),
+            Trial(f"active_log_clear_s{s}", A, f"passive_clear_s{s}",
+                  warm_start=run_of(PAPER_LOGS / f"passive_base_s{s}", P), seed=s,
+                  env_kwargs=(*LOG_ACTIVE, FEET_CLEARANCE), walk_checks=1_000_000, before=f"+10M passive_base_s{s}",
+                  what=f"as active_log_s{s}, with the feet_clearance term (−30)"),
+        )],
     ]
 }  # fmt: skip
 # The from-scratch runs of the setup issue, 10M steps each, tiles, weight −0.3 (label -> partner).
