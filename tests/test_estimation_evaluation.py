@@ -1,5 +1,7 @@
 """The estimation evaluation: exact history reconstruction, the measures, bad input."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 import torch
@@ -17,6 +19,7 @@ from asmp_envs.estimation.evaluation import (
     evaluate_agent,
     falls_by_condition,
     foot_slip_speeds,
+    on_policy_metrics,
     rollout,
 )
 from asmp_envs.estimation.wrappers import EstimatorVecEnv
@@ -82,6 +85,17 @@ def test_evaluate_agent_reports_both_measures_and_compare_gives_ratios():
         compare({"passive": res}, "nope")
 
 
+def test_sampled_commands_score_the_speed_error_against_each_robots_own_command():
+    grid = EvaluationGrid(frictions=(0.5,), roughness=(0.0,), robots=8, seconds=0.4, tiled=False, command_vx=None)
+    r = rollout(StandingAgent(), grid, 0.0, show_progress=False)
+    lo, hi = Go1SB3VecEnv(1, seed=0, info_keys=()).task.cfg.command_vx_range
+    assert np.all((r.command_vx >= lo) & (r.command_vx <= hi)) and np.ptp(r.command_vx[0]) > 0  # one per robot
+    g = on_policy_metrics([r], grid)["grid"]
+    assert g["mean_speed_error"] == pytest.approx(float(np.mean(np.abs(r.vx - r.command_vx))), rel=1e-5)
+    fixed = rollout(StandingAgent(), dataclasses.replace(grid, command_vx=1.0), 0.0, show_progress=False)
+    np.testing.assert_array_equal(fixed.command_vx, 1.0)
+
+
 def test_falls_are_located_by_condition_and_time():
     t, n = 10, 4  # 0.1 s per step; robots 0, 1 at μ = 0.5, robots 2, 3 at μ = 2
     alive = np.ones((t, n), bool)
@@ -89,7 +103,7 @@ def test_falls_are_located_by_condition_and_time():
     alive[7:, 2] = False  # its episode ended without a fall (a timeout is not a fall)
     z = np.zeros((t, n))
     r = Rollout("roughness 0.02 m", np.array([0.5, 0.5, 2.0, 2.0]), np.full(n, 0.02), z, z, z, alive, alive,
-                z, z, z, fell=np.array([False, True, False, False]))  # fmt: skip
+                z, z, z, z, fell=np.array([False, True, False, False]))  # fmt: skip
     grid = EvaluationGrid(frictions=(0.5, 2.0), roughness=(0.02,), robots=2, seconds=1.0)
     assert falls_by_condition([r], grid) == [{"mu": 0.5, "roughness": 0.02, "falls": 1, "fall_times_s": [0.3]}]
     r.fell[:] = False

@@ -45,6 +45,9 @@ def main(argv: list[str] | None = None) -> dict:
     p.add_argument("--robots", type=int, default=default.robots, help="robots per (μ, roughness) cell")
     p.add_argument("--seconds", type=float, default=default.seconds)
     p.add_argument("--no-tiled", action="store_true", help="skip the tiled world")
+    p.add_argument("--sampled-commands", action="store_true",
+                   help="the env's sampled commands (the training distribution) instead of 1 m/s forward; "
+                   "the speed error is then against each robot's own command")  # fmt: skip
     p.add_argument("--seed", type=int, default=default.seed)
     p.add_argument("--refit-stride", type=int, default=4, help="use every n-th valid step for the refit")
     p.add_argument("--refit-max-epochs", type=int, default=40)
@@ -60,6 +63,7 @@ def main(argv: list[str] | None = None) -> dict:
         grid = EvaluationGrid(
             frictions=tuple(args.frictions), roughness=tuple(args.roughness), robots=args.robots,
             seconds=args.seconds, tiled=not args.no_tiled, seed=args.seed,
+            command_vx=None if args.sampled_commands else default.command_vx,
         )  # fmt: skip
     except ValueError as e:
         p.error(str(e))
@@ -88,14 +92,14 @@ def main(argv: list[str] | None = None) -> dict:
     for path in plot(results, args.out):
         print(f"wrote {path}")
     print(f"\n{'label':<22} {'variant':<8} {'fric on-pol':>11} {'fric refit':>10} {'rough on-pol':>12} "
-          f"{'ρ(μ)':>6} {'torque':>7} {'slip':>6} {'|vx-1|':>6} {'falls':>6}")  # fmt: skip
+          f"{'ρ(μ)':>6} {'torque':>7} {'slip':>6} {'|vx-cmd|':>8} {'falls':>6}")  # fmt: skip
     for label, row in summary["table"].items():
         print(
             f"{label:<22} {row['variant']:<8} {_fmt(row.get('on_policy_grid_friction_loss_ratio')):>11} "
             f"{_fmt(row.get('refit_grid_friction_loss_ratio')):>10} "
             f"{_fmt(row.get('on_policy_grid_roughness_loss_ratio')):>12} "
             f"{_fmt(row.get('on_policy_grid_spearman_mu')):>6} {row['torque_ratio']:>7.2f} "
-            f"{row['foot_slip_speed']:>6.3f} {row['mean_speed_error']:>6.3f} {row['falls_at_mu_ge_0_5']:>6d}"
+            f"{row['foot_slip_speed']:>6.3f} {row['mean_speed_error']:>8.3f} {row['falls_at_mu_ge_0_5']:>6d}"
         )
     print(f"wrote {args.out / 'summary.json'}")
     return summary

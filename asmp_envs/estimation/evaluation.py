@@ -44,7 +44,8 @@ TORQUE_CONVENTION = "-1e-4 * sum_t sum_j tau_j^2 * dt over a 20 s episode (Appen
 
 @dataclass
 class EvaluationGrid:
-    """The conditions an agent is evaluated on (all robots commanded ``command_vx`` forward)."""
+    """The conditions an agent is evaluated on (all robots commanded ``command_vx`` forward, or with
+    ``command_vx=None`` the env's own sampled commands; the speed error is against each robot's command)."""
 
     frictions: tuple[float, ...] = tuple(np.round(np.arange(0.25, 3.01, 0.25), 2))
     roughness: tuple[float, ...] = (0.0, 0.02, 0.04)
@@ -87,6 +88,7 @@ class Rollout:
     torque_sq: np.ndarray  # (T, N) Σ_j τ_j²
     slip: np.ndarray  # (T, N) mean horizontal speed of the feet in contact (NaN: none)
     vx: np.ndarray  # (T, N) trunk-frame forward speed
+    command_vx: np.ndarray  # (T, N) the forward speed the robot was commanded during the step
     fell: np.ndarray  # (N,)
     extra: dict = field(default_factory=dict)
 
@@ -144,12 +146,14 @@ def rollout(agent, grid: EvaluationGrid, roughness: float | None, show_progress:
         "torque_sq": np.zeros(shape, np.float32),
         "slip": np.full(shape, np.nan, np.float32),
         "vx": np.zeros(shape, np.float32),
+        "command_vx": np.zeros(shape, np.float32),
     }
     alive = np.ones(n, dtype=bool)
     fell = np.zeros(n, dtype=bool)
     name = "tiled" if roughness is None else f"roughness {roughness:g} m"
     for t in tqdm(range(steps), desc=f"rollout, {name}", leave=False, disable=not show_progress):
         actions, _ = agent.model.predict(obs, deterministic=True)
+        out["command_vx"][t] = task.command[:, 0]  # before the step: a sampled command may change in it
         obs, _, dones, _ = env.step(actions)
         info = base.last_info
         out["obs"][t] = est_env.estimation.history[:, -1]
@@ -254,13 +258,13 @@ def on_policy_metrics(rollouts: list[Rollout], grid: EvaluationGrid) -> dict[str
         alive = np.concatenate([r.alive.ravel() for r in rolls])
         torque = np.concatenate([r.torque_sq.ravel() for r in rolls])[alive]
         slip = np.concatenate([r.slip.ravel() for r in rolls])[alive]
-        vx = np.concatenate([r.vx.ravel() for r in rolls])[alive]
+        speed_error = np.concatenate([np.abs(r.vx - r.command_vx).ravel() for r in rolls])[alive]
         fell_mu = np.concatenate([r.robot_mu[r.fell] for r in rolls])
         part.update(
             torque_penalty=float(DEFAULT_REWARD_SCALES["torques"] * 20.0 * torque.mean()),
             mean_torque_sq=float(torque.mean()),
             foot_slip_speed=float(np.nanmean(slip)),
-            mean_speed_error=float(np.mean(np.abs(vx - grid.command_vx))),
+            mean_speed_error=float(np.mean(speed_error)),
             falls=int(sum(r.fell.sum() for r in rolls)),
             robots=int(sum(len(r.fell) for r in rolls)),
         )
@@ -269,7 +273,7 @@ def on_policy_metrics(rollouts: list[Rollout], grid: EvaluationGrid) -> dict[str
             part["falls_by_condition"] = falls_by_condition(rolls, grid)
             part["speed_error_by_mu"] = []
             for m in grid.frictions:
-                sel = [np.abs(r.vx - grid.command_vx)[r.alive & np.isclose(r.robot_mu, m)[None]] for r in rolls]
+                sel = [np.abs(r.vx - r.command_vx)[r.alive & np.isclose(r.robot_mu, m)[None]] for r in rolls]
                 part["speed_error_by_mu"].append({"mu": m, "mean_speed_error": float(np.concatenate(sel).mean())})
         result[subset] = part
     return result
