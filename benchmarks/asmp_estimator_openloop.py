@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import copy
 import json
+import shlex
 import sys
 from pathlib import Path
 
@@ -52,7 +53,7 @@ def main(argv: list[str] | None = None) -> dict:
     grid = EvaluationGrid()
     rollouts = [rollout(agent, grid, r, show_progress=False) for r in grid.roughness]
     h = agent.estimation.history_length
-    command = "python benchmarks/asmp_estimator_openloop.py " + " ".join(sys.argv[1:] if argv is None else argv)
+    command = "python benchmarks/asmp_estimator_openloop.py " + shlex.join(sys.argv[1:] if argv is None else argv)
     own = friction_losses(agent.estimator, rollouts, h)
     result = {"command": command, "grid": grid.to_dict(), "own estimator (closed loop)": own}
     for path in args.checkpoints:

@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shlex
 import shutil
 import subprocess
 import sys
@@ -380,7 +381,7 @@ def package_agent(trial: Trial, dest: Path, quick: bool = False) -> Path:
     shutil.copy2(src / f"{trial.env}.zip", folder)
     shutil.copy2(src / "estimator.pt", folder)
     copy_run_settings(src, folder, trial.env)
-    (folder / trial.env / "command.txt").write_text("python " + " ".join(trial.command()) + "\n")
+    (folder / trial.env / "command.txt").write_text("python " + shlex.join(trial.command()) + "\n")
     size = ["--num-envs", "4", "--seconds", "2"] if quick else []
     py = [sys.executable, "-m"]
     subprocess.run([*py, "zoo.evaluate", str(folder), "--commands", "0.5", "1.0", "1.5", *size], cwd=ROOT, check=True)
@@ -402,10 +403,10 @@ def agents(runs: list[Trial], dest: Path = AGENTS, quick: bool = False) -> dict:
         folder = package_agent(trial, dest, quick=quick)
         chosen[v] = {"folder": str(folder.relative_to(dest)), "seed": seed, "by": key, "seeds": summary[v]["seeds"]}
         chosen[v]["scores"] = {k: summary[v]["per_seed"][seed][k] for k in (key, "speed_error", "torque_penalty")}
-        chosen[v]["base_command"] = "python " + " ".join(
+        chosen[v]["base_command"] = "python " + shlex.join(
             next(t for t in runs if t.name == f"{'nose' if v == 'nose' else 'passive'}_base_s{seed}").command()
         )
-        chosen[v]["command"] = "python " + " ".join(trial.command())
+        chosen[v]["command"] = "python " + shlex.join(trial.command())
     (dest / "agents.json").write_text(json.dumps(chosen, indent=1) + "\n")
     write_agents_readme(chosen, dest)
     return chosen
@@ -454,7 +455,7 @@ def main(argv: list[str] | None = None) -> None:
     runs = plan(seeds=args.seeds)
     if args.action == "list":
         for t in runs:
-            print(f"{t.name}: python {' '.join(resolved(t, runs).command())}")
+            print(f"{t.name}: python {shlex.join(resolved(t, runs).command())}")
     elif args.action == "run":
         run(runs)
         figures(plan())

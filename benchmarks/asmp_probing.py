@@ -16,6 +16,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shlex
 import sys
 from pathlib import Path
 
@@ -107,7 +108,7 @@ def main(argv: list[str] | None = None) -> dict:
             w.append_data(np.concatenate(row, axis=1))
 
     fig, axes = plt.subplots(4, 1, figsize=(9, 9), sharex=True)
-    summary = {"command": "python " + " ".join(sys.argv), "mu": args.mu, "seconds": args.seconds, "agents": {}}
+    summary = {"command": "python " + shlex.join(sys.argv), "mu": args.mu, "seconds": args.seconds, "agents": {}}
     for e, lab in zip(eps, labels, strict=True):
         t = np.arange(len(e["vx"])) * e["dt"]
         slip = contact_slip(e["foot_slip"])

@@ -20,6 +20,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shlex
 import subprocess
 import sys
 import time
@@ -282,7 +283,7 @@ def train(trial: Trial) -> None:
     log = _trials_log(trial.out)
     entry = log.get(trial.name, {"train_minutes": 0.0})
     entry.update(
-        command="python " + " ".join(trial.command()), steps=trial.steps, run=str(trial.run_dir), what=trial.what
+        command="python " + shlex.join(trial.command()), steps=trial.steps, run=str(trial.run_dir), what=trial.what
     )
     entry["train_minutes"] = entry.get("train_minutes", 0.0) + (time.time() - t0) / 60
     log[trial.name] = entry
@@ -360,7 +361,7 @@ def main(argv: list[str] | None = None) -> None:
         p.error(f"unknown trials {unknown}; known: {', '.join(TRIALS)}")
     if args.action == "list":
         for t in TRIALS.values():
-            print(f"{t.name}: {t.what}\n    python {' '.join(t.command())}")
+            print(f"{t.name}: {t.what}\n    python {shlex.join(t.command())}")
     elif args.action == "table":
         print(table())
     else:

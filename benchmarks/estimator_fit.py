@@ -16,6 +16,7 @@ from __future__ import annotations
 import argparse
 import json
 import platform
+import shlex
 import sys
 import time
 from pathlib import Path
@@ -95,7 +96,7 @@ def main() -> None:
             curve = fit(data, h, hidden, args.updates, args.every, args.batch, clip or None)
             runs.append({"hidden_sizes": list(hidden), "grad_clip": clip or None, "curve": curve})
     result = {
-        "command": " ".join(["python benchmarks/estimator_fit.py", *sys.argv[1:]]),
+        "command": "python benchmarks/estimator_fit.py " + shlex.join(sys.argv[1:]),
         "machine": f"{platform.machine()}, 2 cores, torch threads 2",
         "run": str(args.run_dir),
         "data": {

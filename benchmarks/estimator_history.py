@@ -17,6 +17,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shlex
 import sys
 from pathlib import Path
 
@@ -77,7 +78,7 @@ def main(argv: list[str] | None = None) -> dict:
         results[label] = history_ablation(load_agent(run), grid, tuple(args.lengths), max_epochs=args.refit_max_epochs)
         results[label]["run"] = str(run)
         args.out.mkdir(parents=True, exist_ok=True)
-        command = "python benchmarks/estimator_history.py " + " ".join(sys.argv[1:] if argv is None else argv)
+        command = "python benchmarks/estimator_history.py " + shlex.join(sys.argv[1:] if argv is None else argv)
         path.write_text(json.dumps({"command": command, "results": results}, indent=1) + "\n")
     for label, r in results.items():
         cells = ", ".join(f"H={n}: {v['friction_loss']:.3f}" for n, v in r["lengths"].items())

@@ -16,6 +16,7 @@ the check's own time is excluded from the training wall-clock. A resumed run kee
 from __future__ import annotations
 
 import argparse
+import shlex
 import sys
 from pathlib import Path
 
@@ -51,7 +52,7 @@ def main() -> None:
         help="train on after walking until this many steps (one run, both measures)",
     )
     args, extra = p.parse_known_args()
-    command = " ".join(["python", "benchmarks/time_to_walk.py", *sys.argv[1:]])
+    command = shlex.join(["python", "benchmarks/time_to_walk.py", *sys.argv[1:]])
     check = TimeToWalkCheck(
         args.check_every, args.max_minutes, args.out, total_steps=args.total_steps, env_id=args.env, command=command
     )

@@ -19,6 +19,7 @@ import json
 import os
 import platform
 import re
+import shlex
 import subprocess
 import sys
 import tempfile
@@ -45,7 +46,7 @@ def run(name: str, steps: int, folder: Path) -> dict:
     fps = [int(m) for m in re.findall(r"\|\s+fps\s+\|\s+(\d+)", out)]
     total = [int(m) for m in re.findall(r"\|\s+total_timesteps\s+\|\s+(\d+)", out)]
     evals = len(re.findall(r"Eval num_timesteps=", out))
-    return {"command": "python " + " ".join(cmd[1:]).replace(str(folder) + "/", ""), "steps": total[-1],
+    return {"command": "python " + shlex.join(cmd[1:]).replace(str(folder) + "/", ""), "steps": total[-1],
             "fps": fps[-1], "process_wall_s": wall, "evaluations": evals}  # fmt: skip
 
 
@@ -63,7 +64,7 @@ def main() -> None:
     if "off" in results:
         for r in results.values():
             r["fps_ratio_to_off"] = r["fps"] / results["off"]["fps"]
-    report = {"command": "python " + " ".join(sys.argv), "machine": f"{platform.machine()}, {os.cpu_count()} cores",
+    report = {"command": "python " + shlex.join(sys.argv), "machine": f"{platform.machine()}, {os.cpu_count()} cores",
               "results": results}  # fmt: skip
     args.out.write_text(json.dumps(report, indent=1) + "\n")
     print(json.dumps(report, indent=1))

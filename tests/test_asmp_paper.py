@@ -1,6 +1,7 @@
 """The driver of the paper's seeded results (benchmarks/asmp_paper.py) on a tiny schedule."""
 
 import json
+import shlex
 import shutil
 import sys
 import zipfile
@@ -13,6 +14,7 @@ import torch
 ROOT = Path(__file__).resolve().parent.parent
 sys.path.insert(0, str(ROOT / "benchmarks"))
 import asmp_paper  # noqa: E402
+import asmp_recipe  # noqa: E402
 
 TINY_KWARGS = ("tile_rows:6", "tile_cols:6")
 TINY_PARAMS = (
@@ -21,6 +23,15 @@ TINY_PARAMS = (
 )  # fmt: skip
 TINY_EVAL = ("--frictions", "0.5", "2.0", "--roughness", "0", "--robots", "4", "--seconds", "2", "--no-tiled",
              "--refit-max-epochs", "2")  # fmt: skip
+
+
+def test_listed_trial_commands_paste_into_a_shell_as_the_arguments_they_run(capsys):
+    asmp_recipe.main(["list"])
+    printed = [line.strip() for line in capsys.readouterr().out.splitlines() if line.startswith("    python ")]
+    trials = list(asmp_recipe.TRIALS.values())
+    assert len(printed) == len(trials)
+    for line, t in zip(printed, trials, strict=True):
+        assert shlex.split(line) == ["python", *t.command()]  # -params with spaces and quotes survive
 
 
 def test_median_seed_is_the_middle_one_not_the_best():

@@ -28,6 +28,7 @@ import argparse
 import csv
 import json
 import os
+import shlex
 import shutil
 import subprocess
 import sys
@@ -191,7 +192,7 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
         run_one(args, train_args)
         return {}
     (out / "runs").mkdir(parents=True, exist_ok=True)
-    command = "python -m zoo.benchmark " + " ".join(sys.argv[1:] if argv is None else argv)
+    command = "python -m zoo.benchmark " + shlex.join(sys.argv[1:] if argv is None else argv)
     for algo in args.algos:
         for seed in args.seeds:
             name = f"{algo}_seed{seed}"

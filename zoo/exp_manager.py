@@ -7,6 +7,7 @@ import json
 import os
 import pickle
 import re
+import shlex
 import shutil
 import sys
 from pathlib import Path
@@ -112,7 +113,7 @@ class ASMPExperimentManager(ExperimentManager):
             earlier = Path(self.trained_agent).parent / "walk_checks.json"
             if earlier.is_file() and not out.is_file():
                 shutil.copyfile(earlier, out)
-        command = "python -m zoo.train " + " ".join(sys.argv[1:])
+        command = "python -m zoo.train " + shlex.join(sys.argv[1:])
         return WalkCheck(
             self.walk_check_every, max_minutes=float("inf"), out=out, stop_when_walking=False,
             env_id=self.env_name.gym_id, command=command,

@@ -37,6 +37,7 @@ import csv
 import itertools
 import json
 import os
+import shlex
 import subprocess
 import sys
 import time
@@ -147,7 +148,7 @@ def run_trial(config: dict[str, Any]) -> None:
     log_folder = Path(config["_root"]) / "runs" / trial_key(config)
     log_folder.mkdir(parents=True, exist_ok=True)
     cmd = train_command(config, log_folder)
-    (log_folder / "command.txt").write_text("python " + " ".join(cmd) + "\n")
+    (log_folder / "command.txt").write_text("python " + shlex.join(cmd) + "\n")
     t0 = time.time()
     with open(log_folder / "train.log", "a") as log:
         subprocess.run([sys.executable, *cmd], cwd=config["_cwd"], stdout=log, stderr=subprocess.STDOUT, check=True)

@@ -19,6 +19,7 @@ from __future__ import annotations
 import argparse
 import hashlib
 import json
+import shlex
 import sys
 import time
 from dataclasses import dataclass
@@ -244,7 +245,7 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     result = measure_cost_functions(
         args.agent, tasks, tuple(args.seeds), tuple(args.frictions), args.robots, args.seconds
     )
-    result["command"] = "python -m asmp_envs.planning.costs " + " ".join(sys.argv[1:] if argv is None else argv)
+    result["command"] = "python -m asmp_envs.planning.costs " + shlex.join(sys.argv[1:] if argv is None else argv)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=2) + "\n")
     plot(result, args.out.with_suffix(".png"))

@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import shlex
 import sys
 import time
 from pathlib import Path
@@ -271,7 +272,7 @@ def main(argv: list[str] | None = None) -> dict:
         name, path = item.split("=", 1)
         sets[name] = Path(path)
     result = run(sets, args.test, args.out, args.per_frame, args.epochs, args.backbone)
-    result["command"] = "python -m asmp_envs.vision.evaluate " + " ".join(sys.argv[1:] if argv is None else argv)
+    result["command"] = "python -m asmp_envs.vision.evaluate " + shlex.join(sys.argv[1:] if argv is None else argv)
     (args.out / "vision.json").write_text(json.dumps(result, indent=2) + "\n")
     for name, row in result["rows"].items():
         new = row["rmse_never_walked"]

@@ -23,6 +23,7 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import shlex
 import sys
 import time
 from pathlib import Path
@@ -186,7 +187,7 @@ def main(argv: list[str] | None = None) -> dict:
     args.out.parent.mkdir(parents=True, exist_ok=True)
     torch.save(backbone.state_dict(), args.out)
     report = {
-        "command": "python -m asmp_envs.vision.pretrain " + " ".join(sys.argv[1:] if argv is None else argv),
+        "command": "python -m asmp_envs.vision.pretrain " + shlex.join(sys.argv[1:] if argv is None else argv),
         "frames": int(len(frames)), "worlds": list(range(*args.world_seeds)), "render_s": render_s,
         "train_s": curve[-1]["seconds"] if curve else 0.0, "steps": curve[-1]["step"] if curve else 0,
         "curve": curve,
