@@ -249,6 +249,14 @@ TRIALS = {
                   env_kwargs=(*LOG_ACTIVE, FEET_CLEARANCE), walk_checks=1_000_000, before=f"+10M passive_base_s{s}",
                   what=f"as active_log_s{s}, with the feet_clearance term (−30)"),
         )],
+        # Both levers against the falls at once: the rough base's branches with the swing-height term.
+        Trial("passive_roughbase_clear_s0", P, "passive_roughbase_clear_s0", warm_start=ROUGH_BASE,
+              env_kwargs=(*PAPER_PASSIVE, ROUGHER, FEET_CLEARANCE), walk_checks=1_000_000,
+              before="+10M passive_rough_base_s0", what="as passive_roughbase_s0, with the feet_clearance term (−30)"),
+        Trial("active_roughbase_log_clear_s0", A, "passive_roughbase_clear_s0", warm_start=ROUGH_BASE,
+              env_kwargs=(*LOG_ACTIVE, ROUGHER, FEET_CLEARANCE), walk_checks=1_000_000,
+              before="+10M passive_rough_base_s0",
+              what="as active_roughbase_log_s0, with the feet_clearance term (−30)"),
     ]
 }  # fmt: skip
 # The from-scratch runs of the setup issue, 10M steps each, tiles, weight −0.3 (label -> partner).
