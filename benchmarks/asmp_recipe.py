@@ -44,6 +44,7 @@ ROBOT_MU = "friction_source:'robot'"
 ROUGHER = "roughness_levels:[0.03,0.04]"  # with flat tiles: a third each
 FROZEN_POLICY = "learning_rate:0.0"  # PPO's updates move nothing; the estimator has its own optimiser
 FEET_CLEARANCE = "reward_scales:{'feet_clearance':-30.0}"  # walk-these-ways' swing-height term
+MU_TO_2 = "friction_range:[0.25,2.0]"  # the default is U(0.25, 3.0), the evaluation grid's range
 # The concurrent estimator with 4x the Adam steps per rollout of hyperparams/ppo.yml (128 against 32).
 ESTIMATOR_4X = (
     "callback:[{'asmp_envs.estimation.training.EstimatorCallback': "
@@ -257,6 +258,14 @@ TRIALS = {
               env_kwargs=(*LOG_ACTIVE, ROUGHER, FEET_CLEARANCE), walk_checks=1_000_000,
               before="+10M passive_rough_base_s0",
               what="as active_roughbase_log_s0, with the feet_clearance term (−30)"),
+        # The friction range: μ up to 2 in the branches (the base and the evaluation grid: up to 3), so that
+        # neither the estimator nor the estimation reward is spent on the high μ where a foot hardly slips.
+        Trial("passive_mu2_s0", P, "passive_mu2_s0", warm_start=BASE_S0,
+              env_kwargs=(*PAPER_PASSIVE, MU_TO_2), walk_checks=1_000_000, before="+10M passive_base_s0",
+              what="as paper/passive_s0, μ from U(0.25, 2.0) in the branch"),
+        Trial("active_log_mu2_s0", A, "passive_mu2_s0", warm_start=BASE_S0,
+              env_kwargs=(*LOG_ACTIVE, MU_TO_2), walk_checks=1_000_000, before="+10M passive_base_s0",
+              what="as active_log_s0, μ from U(0.25, 2.0) in the branch"),
     ]
 }  # fmt: skip
 # The from-scratch runs of the setup issue, 10M steps each, tiles, weight −0.3 (label -> partner).
