@@ -44,6 +44,7 @@ ROBOT_MU = "friction_source:'robot'"
 ROUGHER = "roughness_levels:[0.03,0.04]"  # with flat tiles: a third each
 FROZEN_POLICY = "learning_rate:0.0"  # PPO's updates move nothing; the estimator has its own optimiser
 FEET_CLEARANCE = "reward_scales:{'feet_clearance':-30.0}"  # walk-these-ways' swing-height term
+FORWARD = "command_vx_range:[0.5,1.5]"  # the default is U(−1, 1.5): backwards and standing too
 MU_TO_2 = "friction_range:[0.25,2.0]"  # the default is U(0.25, 3.0), the evaluation grid's range
 # The concurrent estimator with 4x the Adam steps per rollout of hyperparams/ppo.yml (128 against 32).
 ESTIMATOR_4X = (
@@ -266,6 +267,15 @@ TRIALS = {
         Trial("active_log_mu2_s0", A, "passive_mu2_s0", warm_start=BASE_S0,
               env_kwargs=(*LOG_ACTIVE, MU_TO_2), walk_checks=1_000_000, before="+10M passive_base_s0",
               what="as active_log_s0, μ from U(0.25, 2.0) in the branch"),
+        # The commands: forward walks only in the branches (vx from U(0.5, 1.5), the default U(−1, 1.5)), so
+        # that the concurrent estimator learns from walks like the evaluation's 1 m/s ones (under sampled
+        # commands its loss is 1.4x a refit's, at 1 m/s 5x: estimation_sampled/).
+        Trial("passive_fwd_s0", P, "passive_fwd_s0", warm_start=BASE_S0,
+              env_kwargs=(*PAPER_PASSIVE, FORWARD), walk_checks=1_000_000, before="+10M passive_base_s0",
+              what="as paper/passive_s0, forward commands vx ∈ [0.5, 1.5] in the branch"),
+        Trial("active_log_fwd_s0", A, "passive_fwd_s0", warm_start=BASE_S0,
+              env_kwargs=(*LOG_ACTIVE, FORWARD), walk_checks=1_000_000, before="+10M passive_base_s0",
+              what="as active_log_s0, forward commands vx ∈ [0.5, 1.5] in the branch"),
     ]
 }  # fmt: skip
 # The from-scratch runs of the setup issue, 10M steps each, tiles, weight −0.3 (label -> partner).
