@@ -270,12 +270,16 @@ TRIALS = {
         # The commands: forward walks only in the branches (vx from U(0.5, 1.5), the default U(−1, 1.5)), so
         # that the concurrent estimator learns from walks like the evaluation's 1 m/s ones (under sampled
         # commands its loss is 1.4x a refit's, at 1 m/s 5x: estimation_sampled/).
-        Trial("passive_fwd_s0", P, "passive_fwd_s0", warm_start=BASE_S0,
-              env_kwargs=(*PAPER_PASSIVE, FORWARD), walk_checks=1_000_000, before="+10M passive_base_s0",
-              what="as paper/passive_s0, forward commands vx ∈ [0.5, 1.5] in the branch"),
-        Trial("active_log_fwd_s0", A, "passive_fwd_s0", warm_start=BASE_S0,
-              env_kwargs=(*LOG_ACTIVE, FORWARD), walk_checks=1_000_000, before="+10M passive_base_s0",
-              what="as active_log_s0, forward commands vx ∈ [0.5, 1.5] in the branch"),
+        *[t for s in (0, 1, 2) for t in (
+            Trial(f"passive_fwd_s{s}", P, f"passive_fwd_s{s}",
+                  warm_start=run_of(PAPER_LOGS / f"passive_base_s{s}", P), seed=s,
+                  env_kwargs=(*PAPER_PASSIVE, FORWARD), walk_checks=1_000_000, before=f"+10M passive_base_s{s}",
+                  what=f"as paper/passive_s{s}, forward commands vx ∈ [0.5, 1.5] in the branch"),
+            Trial(f"active_log_fwd_s{s}", A, f"passive_fwd_s{s}",
+                  warm_start=run_of(PAPER_LOGS / f"passive_base_s{s}", P), seed=s,
+                  env_kwargs=(*LOG_ACTIVE, FORWARD), walk_checks=1_000_000, before=f"+10M passive_base_s{s}",
+                  what=f"as active_log_s{s}, forward commands vx ∈ [0.5, 1.5] in the branch"),
+        )],
     ]
 }  # fmt: skip
 # The from-scratch runs of the setup issue, 10M steps each, tiles, weight −0.3 (label -> partner).
