@@ -111,6 +111,22 @@ ROUGH_BASE = run_of(LOGS / "passive_rough_base_s0", P)  # trial passive_rough_ba
 BASE_S0 = run_of(PAPER_LOGS / "passive_base_s0", P)  # the paper queue's seed-0 Passive-SE base
 
 
+def seeded_pairs(tag: str, extra: tuple[str, ...], what: str) -> list[Trial]:
+    """``passive_<tag>_s<k>`` and ``active_log_<tag>_s<k>`` for seeds 0, 1, 2: each seed's branches from its
+    own paper-queue base with ``extra`` env kwargs, the Active-SE one with the log form."""
+    trials = []
+    for s in (0, 1, 2):
+        base = dict(warm_start=run_of(PAPER_LOGS / f"passive_base_s{s}", P), seed=s, walk_checks=1_000_000,
+                    before=f"+10M passive_base_s{s}")  # fmt: skip
+        trials += [
+            Trial(f"passive_{tag}_s{s}", P, f"passive_{tag}_s{s}", env_kwargs=(*PAPER_PASSIVE, *extra),
+                  what=f"as paper/passive_s{s}, {what}", **base),
+            Trial(f"active_log_{tag}_s{s}", A, f"passive_{tag}_s{s}", env_kwargs=(*LOG_ACTIVE, *extra),
+                  what=f"as active_log_s{s}, {what}", **base),
+        ]  # fmt: skip
+    return trials
+
+
 TRIALS = {
     t.name: t
     for t in [
@@ -241,16 +257,7 @@ TRIALS = {
               what="as active_log_s0, the estimator 128 Adam steps per rollout (not 32)"),
         # Against the trips on 4 cm bumps at high μ: walk-these-ways' swing-height term (feet_clearance,
         # its scale −30; the paper's reward has none), switched on for both branches, on three seeds.
-        *[t for s in (0, 1, 2) for t in (
-            Trial(f"passive_clear_s{s}", P, f"passive_clear_s{s}",
-                  warm_start=run_of(PAPER_LOGS / f"passive_base_s{s}", P), seed=s,
-                  env_kwargs=(*PAPER_PASSIVE, FEET_CLEARANCE), walk_checks=1_000_000, before=f"+10M passive_base_s{s}",
-                  what=f"as paper/passive_s{s}, with the feet_clearance term (−30)"),
-            Trial(f"active_log_clear_s{s}", A, f"passive_clear_s{s}",
-                  warm_start=run_of(PAPER_LOGS / f"passive_base_s{s}", P), seed=s,
-                  env_kwargs=(*LOG_ACTIVE, FEET_CLEARANCE), walk_checks=1_000_000, before=f"+10M passive_base_s{s}",
-                  what=f"as active_log_s{s}, with the feet_clearance term (−30)"),
-        )],
+        *seeded_pairs("clear", (FEET_CLEARANCE,), "with the feet_clearance term (−30)"),
         # Both levers against the falls at once: the rough base's branches with the swing-height term.
         Trial("passive_roughbase_clear_s0", P, "passive_roughbase_clear_s0", warm_start=ROUGH_BASE,
               env_kwargs=(*PAPER_PASSIVE, ROUGHER, FEET_CLEARANCE), walk_checks=1_000_000,
@@ -270,16 +277,7 @@ TRIALS = {
         # The commands: forward walks only in the branches (vx from U(0.5, 1.5), the default U(−1, 1.5)), so
         # that the concurrent estimator learns from walks like the evaluation's 1 m/s ones (under sampled
         # commands its loss is 1.4x a refit's, at 1 m/s 5x: estimation_sampled/).
-        *[t for s in (0, 1, 2) for t in (
-            Trial(f"passive_fwd_s{s}", P, f"passive_fwd_s{s}",
-                  warm_start=run_of(PAPER_LOGS / f"passive_base_s{s}", P), seed=s,
-                  env_kwargs=(*PAPER_PASSIVE, FORWARD), walk_checks=1_000_000, before=f"+10M passive_base_s{s}",
-                  what=f"as paper/passive_s{s}, forward commands vx ∈ [0.5, 1.5] in the branch"),
-            Trial(f"active_log_fwd_s{s}", A, f"passive_fwd_s{s}",
-                  warm_start=run_of(PAPER_LOGS / f"passive_base_s{s}", P), seed=s,
-                  env_kwargs=(*LOG_ACTIVE, FORWARD), walk_checks=1_000_000, before=f"+10M passive_base_s{s}",
-                  what=f"as active_log_s{s}, forward commands vx ∈ [0.5, 1.5] in the branch"),
-        )],
+        *seeded_pairs("fwd", (FORWARD,), "forward commands vx ∈ [0.5, 1.5] in the branch"),
     ]
 }  # fmt: skip
 # The from-scratch runs of the setup issue, 10M steps each, tiles, weight −0.3 (label -> partner).
