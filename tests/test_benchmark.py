@@ -41,7 +41,8 @@ def test_tiny_benchmark_writes_runs_table_and_figure_and_resumes(tmp_path):
         assert len(run["checks"]) >= 2 and run["train_minutes"] >= 0.15  # a check on the way and the last
     table = json.loads((out / "benchmark.json").read_text())["table"]
     assert set(table) == {"ppo", "a2c"} and (out / "benchmark.png").is_file()
-    assert "| ppo | 0 |" in (out / "benchmark.md").read_text()
+    md = (out / "benchmark.md").read_text()
+    assert "| ppo | 0 |" in md and "| `a2c_seed0` |" in md  # the summary row and each run's row
     # run again: both runs are kept, nothing is trained
     proc = _bench(tmp_path, ["ppo", "a2c"])
     assert proc.stdout.count("done, kept") == 2

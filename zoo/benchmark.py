@@ -19,7 +19,8 @@ stopped half-way starts again, its partial logs moved aside, because its budget 
 ``benchmark.json`` and ``benchmark.md`` (mean and 95 % bootstrap interval over seeds of each
 measure; the interval is the 2.5–97.5 percentiles of the mean over 10,000 resamples of the seeds,
 rliable's percentile bootstrap without its stratification, which needs several tasks) and
-``benchmark.png`` (speed error against training minutes, mean over seeds).
+``benchmark.png`` (speed error against training minutes, mean over seeds, shaded from the lowest to the
+highest seed).
 """
 
 from __future__ import annotations
@@ -106,10 +107,14 @@ MEASURES = {  # key -> (column title, format)
 }
 
 
+def kept_runs(out: Path, algo: str, seeds: list[int]) -> list[dict[str, Any]]:
+    return [json.loads(p.read_text()) for s in seeds if (p := out / "runs" / f"{algo}_seed{s}.json").is_file()]
+
+
 def summarise(out: Path, algos: list[str], seeds: list[int]) -> dict[str, Any]:
     table: dict[str, Any] = {}
     for algo in algos:
-        runs = [json.loads(p.read_text()) for s in seeds if (p := out / "runs" / f"{algo}_seed{s}.json").is_file()]
+        runs = kept_runs(out, algo, seeds)
         if not runs:
             continue
         row: dict[str, Any] = {"seeds": [r["seed"] for r in runs], "env_id": runs[0]["env_id"]}
@@ -122,7 +127,7 @@ def summarise(out: Path, algos: list[str], seeds: list[int]) -> dict[str, Any]:
     return table
 
 
-def write_table(out: Path, table: dict[str, Any], command: str, minutes: float) -> None:
+def write_table(out: Path, table: dict[str, Any], runs: list[dict[str, Any]], command: str, minutes: float) -> None:
     cols = ["algorithm", "seeds", *(t for t, _ in MEASURES.values()), "walked", "time to walk (min, of those)"]
     lines = [
         f"Each algorithm trained for {minutes:g} minutes of wall-clock (walk checks excluded), one run at a time, "
@@ -142,6 +147,16 @@ def write_table(out: Path, table: dict[str, Any], command: str, minutes: float) 
         cells += [cell(row[k], fmt) for k, (_, fmt) in MEASURES.items()]
         cells += [row["walked"], cell(row["time_to_walk_minutes"], ".1f")]
         lines.append("| " + " | ".join(cells) + " |")
+    lines += ["", "Each run (`runs/<run>.json`; its walk checks in `runs/<run>.checks.json`):", "",
+              "| run | env steps | env steps/s | final return | speed error at 1 m/s (m/s) | falls | walked at |",
+              "|" + "---|" * 7]  # fmt: skip
+    for r in runs:
+        walked = "–" if r["walked_at_minutes"] is None else (
+            f"{r['walked_at_minutes']:.1f} min ({r['walked_at_steps'] / 1e6:.2f}M steps)")  # fmt: skip
+        cells = [f"`{r['algo']}_seed{r['seed']}`", f"{r['steps'] / 1e6:.2f}M", f"{r['steps_per_s']:.0f}",
+                 f"{r['final_return']:.2f}", f"{r['speed_error']:.3f}", f"{r['falls']} of {r['check_robots']}",
+                 walked]  # fmt: skip
+        lines.append("| " + " | ".join(cells) + " |")
     (out / "benchmark.md").write_text("\n".join(lines) + "\n")
 
 
@@ -153,17 +168,15 @@ def plot(out: Path, algos: list[str], seeds: list[int]) -> None:
 
     fig, ax = plt.subplots(figsize=(7, 4))
     for algo in algos:
-        curves = []
-        for s in seeds:
-            p = out / "runs" / f"{algo}_seed{s}.json"
-            if p.is_file():
-                rows = json.loads(p.read_text())["checks"]
-                curves.append((np.array([r["train_wall_s"] / 60 for r in rows]), [r["mean_speed_error"] for r in rows]))
+        checks = [run["checks"] for run in kept_runs(out, algo, seeds)]
+        curves = [([c["train_wall_s"] / 60 for c in rows], [c["mean_speed_error"] for c in rows]) for rows in checks]
         if not curves:
             continue
-        grid = np.linspace(0, min(c[0][-1] for c in curves), 50)
+        # from the first check to the last one every seed has: nothing is drawn where no check was
+        grid = np.linspace(max(c[0][0] for c in curves), min(c[0][-1] for c in curves), 50)
         ys = np.array([np.interp(grid, t, y) for t, y in curves])
-        ax.plot(grid, ys.mean(axis=0), label=f"{algo} ({len(curves)} seeds)")
+        (line,) = ax.plot(grid, ys.mean(axis=0), label=f"{algo} ({len(curves)} seeds)")
+        ax.fill_between(grid, ys.min(axis=0), ys.max(axis=0), color=line.get_color(), alpha=0.15, lw=0)
     ax.axhline(0.2, ls="--", c="k", lw=0.8)
     ax.set(xlabel="training wall-clock (min)", ylabel="speed error at 1 m/s (m/s)")
     ax.legend(fontsize=8)
@@ -192,7 +205,7 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
         run_one(args, train_args)
         return {}
     (out / "runs").mkdir(parents=True, exist_ok=True)
-    command = "python -m zoo.benchmark " + shlex.join(sys.argv[1:] if argv is None else argv)
+    command = shlex.join(["python", "-m", "zoo.benchmark", *(sys.argv[1:] if argv is None else argv)])
     for algo in args.algos:
         for seed in args.seeds:
             name = f"{algo}_seed{seed}"
@@ -216,7 +229,8 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     table = summarise(out, args.algos, args.seeds)
     report = {"command": command, "minutes": args.minutes, "env_id": args.env, "table": table}
     (out / "benchmark.json").write_text(json.dumps(report, indent=1) + "\n")
-    write_table(out, table, command, args.minutes)
+    runs = [r for algo in args.algos for r in kept_runs(out, algo, args.seeds)]
+    write_table(out, table, runs, command, args.minutes)
     plot(out, args.algos, args.seeds)
     print((out / "benchmark.md").read_text())
     return report
