@@ -367,3 +367,15 @@ def test_estimator_history_benchmark_writes_every_length_and_keeps_what_it_has(a
     assert list(result["lengths"]) == ["1", "10"] and result["agent_history_length"] == 30
     assert (tmp_path / "out" / "estimator_history.png").is_file()
     assert "kept" in run(args, tmp_path, module=None).stdout
+
+
+def test_recorded_commands_paste_into_a_shell_as_the_arguments_they_ran():
+    import shlex
+
+    from asmp_envs.commands import recorded_command
+
+    assert recorded_command("zoo.benchmark", []) == "python -m zoo.benchmark"  # no trailing space
+    argv = ["--out", "a dir/x", "-params", "policy_kwargs:dict(net_arch=[64, 64])"]
+    assert shlex.split(recorded_command("asmp_envs.planning.costs", argv)) == [
+        "python", "-m", "asmp_envs.planning.costs", *argv,
+    ]  # fmt: skip

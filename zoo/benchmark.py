@@ -29,7 +29,6 @@ import argparse
 import csv
 import json
 import os
-import shlex
 import shutil
 import subprocess
 import sys
@@ -39,6 +38,7 @@ from typing import Any
 
 import numpy as np
 
+from asmp_envs.commands import recorded_command
 from zoo.cli import split_passthrough
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -205,7 +205,7 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
         run_one(args, train_args)
         return {}
     (out / "runs").mkdir(parents=True, exist_ok=True)
-    command = shlex.join(["python", "-m", "zoo.benchmark", *(sys.argv[1:] if argv is None else argv)])
+    command = recorded_command("zoo.benchmark", argv)
     for algo in args.algos:
         for seed in args.seeds:
             name = f"{algo}_seed{seed}"

@@ -17,13 +17,12 @@ from __future__ import annotations
 
 import argparse
 import json
-import shlex
-import sys
 from pathlib import Path
 
 import numpy as np
 import torch
 
+from asmp_envs.commands import recorded_command
 from asmp_envs.estimation.evaluation import EvaluationGrid, compare, evaluate_agent, plot
 
 
@@ -88,7 +87,7 @@ def main(argv: list[str] | None = None) -> dict:
     if args.no_summary:
         return {"table": {}}
     summary = compare(results, args.reference or labels[0])
-    summary["command"] = "python -m zoo.evaluate_estimation " + shlex.join(argv if argv is not None else sys.argv[1:])
+    summary["command"] = recorded_command("zoo.evaluate_estimation", argv)
     (args.out / "summary.json").write_text(json.dumps(summary, indent=1, default=float) + "\n")
     for path in plot(results, args.out):
         print(f"wrote {path}")

@@ -7,9 +7,7 @@ import json
 import os
 import pickle
 import re
-import shlex
 import shutil
-import sys
 from pathlib import Path
 from typing import Any
 
@@ -21,6 +19,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecNormalize, unwrap_vec_no
 
 import zoo.hooks
 from asmp_envs.agents import load_agent, normalization_path
+from asmp_envs.commands import recorded_command
 from asmp_envs.estimation.estimator import check_compatible
 from asmp_envs.estimation.training import EstimatorCallback, find_estimator_env, has_estimator_env
 from asmp_envs.sim import set_mujoco_log_file
@@ -113,7 +112,7 @@ class ASMPExperimentManager(ExperimentManager):
             earlier = Path(self.trained_agent).parent / "walk_checks.json"
             if earlier.is_file() and not out.is_file():
                 shutil.copyfile(earlier, out)
-        command = "python -m zoo.train " + shlex.join(sys.argv[1:])
+        command = recorded_command("zoo.train")
         return WalkCheck(
             self.walk_check_every, max_minutes=float("inf"), out=out, stop_when_walking=False,
             env_id=self.env_name.gym_id, command=command,

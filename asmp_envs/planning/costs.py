@@ -19,8 +19,6 @@ from __future__ import annotations
 import argparse
 import hashlib
 import json
-import shlex
-import sys
 import time
 from dataclasses import dataclass
 from pathlib import Path
@@ -29,6 +27,7 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
+from asmp_envs.commands import recorded_command
 from asmp_envs.extras import require
 
 DEFAULT_AGENT = Path(__file__).resolve().parents[2] / "trained_agents" / "ppo" / "ASMP-Go1-Passive-v0_1"
@@ -245,7 +244,7 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     result = measure_cost_functions(
         args.agent, tasks, tuple(args.seeds), tuple(args.frictions), args.robots, args.seconds
     )
-    result["command"] = "python -m asmp_envs.planning.costs " + shlex.join(sys.argv[1:] if argv is None else argv)
+    result["command"] = recorded_command("asmp_envs.planning.costs", argv)
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=2) + "\n")
     plot(result, args.out.with_suffix(".png"))

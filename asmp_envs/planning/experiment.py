@@ -19,14 +19,13 @@ from __future__ import annotations
 
 import argparse
 import json
-import shlex
-import sys
 import time
 from pathlib import Path
 from typing import Any
 
 import numpy as np
 
+from asmp_envs.commands import recorded_command
 from asmp_envs.planning.costmap import CostMap, GroundGrid, polyline_cost
 from asmp_envs.planning.costs import DEFAULT_AGENT, CostFunction
 
@@ -247,7 +246,7 @@ def main(argv: list[str] | None = None) -> dict:
     args = p.parse_args(argv)
     models = dict(item.split("=", 1) for item in args.vision_model)
     result = run(args.agent, args.costs, args.out, args.runs, args.seed, video=not args.no_video, vision_models=models)
-    result["command"] = "python -m asmp_envs.planning.experiment " + shlex.join(sys.argv[1:] if argv is None else argv)
+    result["command"] = recorded_command("asmp_envs.planning.experiment", argv)
     (args.out / "figure7.json").write_text(json.dumps(result, indent=2) + "\n")
     for key, ex in result["executions"].items():
         t = "did not arrive" if ex["time_mean_s"] is None else f"{ex['time_mean_s']:.1f} ± {ex['time_std_s']:.1f} s"

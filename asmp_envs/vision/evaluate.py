@@ -18,8 +18,6 @@ from __future__ import annotations
 
 import argparse
 import json
-import shlex
-import sys
 import time
 from pathlib import Path
 from typing import Any
@@ -28,6 +26,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
+from asmp_envs.commands import recorded_command
 from asmp_envs.vision.dataset import TraversalDataset
 from asmp_envs.vision.labels import dataset_world, frame_labels
 from asmp_envs.vision.model import (
@@ -272,7 +271,7 @@ def main(argv: list[str] | None = None) -> dict:
         name, path = item.split("=", 1)
         sets[name] = Path(path)
     result = run(sets, args.test, args.out, args.per_frame, args.epochs, args.backbone)
-    result["command"] = "python -m asmp_envs.vision.evaluate " + shlex.join(sys.argv[1:] if argv is None else argv)
+    result["command"] = recorded_command("asmp_envs.vision.evaluate", argv)
     (args.out / "vision.json").write_text(json.dumps(result, indent=2) + "\n")
     for name, row in result["rows"].items():
         new = row["rmse_never_walked"]

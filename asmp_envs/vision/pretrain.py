@@ -23,8 +23,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import shlex
-import sys
 import time
 from pathlib import Path
 
@@ -35,6 +33,7 @@ from torch import nn
 from torch.nn import functional as F
 from tqdm import tqdm
 
+from asmp_envs.commands import recorded_command
 from asmp_envs.vision.model import ConvBackbone, to_tensor
 
 TYPES = ("ice", "gravel", "brick", "grass", "pavement", "dirt")
@@ -187,7 +186,7 @@ def main(argv: list[str] | None = None) -> dict:
     args.out.parent.mkdir(parents=True, exist_ok=True)
     torch.save(backbone.state_dict(), args.out)
     report = {
-        "command": "python -m asmp_envs.vision.pretrain " + shlex.join(sys.argv[1:] if argv is None else argv),
+        "command": recorded_command("asmp_envs.vision.pretrain", argv),
         "frames": int(len(frames)), "worlds": list(range(*args.world_seeds)), "render_s": render_s,
         "train_s": curve[-1]["seconds"] if curve else 0.0, "steps": curve[-1]["step"] if curve else 0,
         "curve": curve,
