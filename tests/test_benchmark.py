@@ -20,9 +20,9 @@ def test_bootstrap_interval_brackets_the_mean():
     assert np.isnan(bootstrap_interval([])[0])
 
 
-def _bench(tmp_path, algos):
+def _bench(tmp_path, algos, *flags):
     env = {**os.environ, "MUJOCO_GL": "egl", "PYTHONPATH": str(ROOT)}
-    cmd = [sys.executable, "-m", "zoo.benchmark", "--algos", *algos, "--seeds", "0", "--env", "Go1Friction-v0",
+    cmd = [sys.executable, "-m", "zoo.benchmark", *flags, "--algos", *algos, "--seeds", "0", "--env", "Go1Friction-v0",
            "--minutes", "0.15", "--check-minutes", "0.08", "--check-robots", "4", "--check-seconds", "0.5",
            "--out", str(tmp_path / "out"), "--log-folder", str(tmp_path / "logs"), "--",
            "--env-kwargs", "tile_rows:6", "tile_cols:6", "episode_length_s:0.5",
@@ -46,3 +46,7 @@ def test_tiny_benchmark_writes_runs_table_and_figure_and_resumes(tmp_path):
     # run again: both runs are kept, nothing is trained
     proc = _bench(tmp_path, ["ppo", "a2c"])
     assert proc.stdout.count("done, kept") == 2
+    # a summary over a missing run trains nothing and leaves it out
+    proc = _bench(tmp_path, ["ppo", "sac"], "--summary-only")
+    assert "sac_seed0: not run" in proc.stdout and not (out / "runs" / "sac_seed0.json").exists()
+    assert set(json.loads((out / "benchmark.json").read_text())["table"]) == {"ppo"}

@@ -3,6 +3,7 @@
     python -m zoo.benchmark                                   # every algorithm, 3 seeds, 10 min each
     python -m zoo.benchmark --algos ppo sac --seeds 0 1 2 --minutes 10 --env Go1Terrain-v0
     python -m zoo.benchmark ... -- -params learning_starts:1000   # after "--": passed to every zoo.train
+    python -m zoo.benchmark --algos ppo sac --summary-only        # the table from the kept runs, training nothing
 
 Each run is ``python -m zoo.train --algo ALGO --env ENV --seed SEED`` with the algorithm's
 ``hyperparams/<algo>.yml``, stopped after ``--minutes`` of training (checks excluded), one run at
@@ -197,6 +198,8 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     p.add_argument("--check-seconds", type=float, default=20.0)
     p.add_argument("--out", default=str(DEFAULT_OUT))
     p.add_argument("--log-folder", default="logs/benchmark", help="the runs' zoo log folders and output")
+    p.add_argument("--summary-only", action="store_true",
+                   help="write the table and figure from the kept runs; train no missing run")  # fmt: skip
     p.add_argument("--run-one", nargs=2, metavar=("ALGO", "SEED"), help=argparse.SUPPRESS)
     args = p.parse_args(argv)
     out = Path(args.out)
@@ -211,6 +214,9 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
             name = f"{algo}_seed{seed}"
             if (out / "runs" / f"{name}.json").is_file():
                 print(f"{name}: done, kept")
+                continue
+            if args.summary_only:
+                print(f"{name}: not run, left out of the table")
                 continue
             partial = Path(args.log_folder) / name
             if partial.exists():  # stopped half-way: its wall-clock budget cannot be resumed fairly
