@@ -97,7 +97,7 @@ def run_one(args: argparse.Namespace, train_args: list[str]) -> None:
         "walked_at_steps": check.passed_at["timesteps"] if check.passed_at else None,
         "checks": check.rows,
     }  # fmt: skip
-    (out / "runs" / f"{name}.json").write_text(json.dumps(result, indent=1) + "\n")
+    run_path(out, args.algo, args.seed).write_text(json.dumps(result, indent=1) + "\n")
 
 
 MEASURES = {  # key -> (column title, format)
@@ -108,16 +108,20 @@ MEASURES = {  # key -> (column title, format)
 }
 
 
-def kept_runs(out: Path, algo: str, seeds: list[int]) -> list[dict[str, Any]]:
-    return [json.loads(p.read_text()) for s in seeds if (p := out / "runs" / f"{algo}_seed{s}.json").is_file()]
+def run_path(out: Path, algo: str, seed: int) -> Path:
+    """A finished run's result file; it exists only once the run is done."""
+    return out / "runs" / f"{algo}_seed{seed}.json"
 
 
-def summarise(out: Path, algos: list[str], seeds: list[int]) -> dict[str, Any]:
+def kept_runs(out: Path, algos: list[str], seeds: list[int]) -> dict[str, list[dict[str, Any]]]:
+    """Every finished run of ``algos`` × ``seeds``, per algorithm (an algorithm with none is left out)."""
+    runs = {a: [json.loads(p.read_text()) for s in seeds if (p := run_path(out, a, s)).is_file()] for a in algos}
+    return {a: r for a, r in runs.items() if r}
+
+
+def summarise(kept: dict[str, list[dict[str, Any]]]) -> dict[str, Any]:
     table: dict[str, Any] = {}
-    for algo in algos:
-        runs = kept_runs(out, algo, seeds)
-        if not runs:
-            continue
+    for algo, runs in kept.items():
         row: dict[str, Any] = {"seeds": [r["seed"] for r in runs], "env_id": runs[0]["env_id"]}
         for key in MEASURES:
             row[key] = bootstrap_interval([r[key] for r in runs])
@@ -161,18 +165,16 @@ def write_table(out: Path, table: dict[str, Any], runs: list[dict[str, Any]], co
     (out / "benchmark.md").write_text("\n".join(lines) + "\n")
 
 
-def plot(out: Path, algos: list[str], seeds: list[int]) -> None:
+def plot(out: Path, kept: dict[str, list[dict[str, Any]]]) -> None:
     import matplotlib
 
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
     fig, ax = plt.subplots(figsize=(7, 4))
-    for algo in algos:
-        checks = [run["checks"] for run in kept_runs(out, algo, seeds)]
+    for algo, runs in kept.items():
+        checks = [run["checks"] for run in runs]
         curves = [([c["train_wall_s"] / 60 for c in rows], [c["mean_speed_error"] for c in rows]) for rows in checks]
-        if not curves:
-            continue
         # from the first check to the last one every seed has: nothing is drawn where no check was
         grid = np.linspace(max(c[0][0] for c in curves), min(c[0][-1] for c in curves), 50)
         ys = np.array([np.interp(grid, t, y) for t, y in curves])
@@ -212,7 +214,7 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     for algo in args.algos:
         for seed in args.seeds:
             name = f"{algo}_seed{seed}"
-            if (out / "runs" / f"{name}.json").is_file():
+            if run_path(out, algo, seed).is_file():
                 print(f"{name}: done, kept")
                 continue
             if args.summary_only:
@@ -232,12 +234,12 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
                 proc = subprocess.run(cmd, cwd=os.getcwd(), stdout=log, stderr=subprocess.STDOUT)
             if proc.returncode != 0:
                 print(f"{name}: failed (exit {proc.returncode}), see {log_path}")
-    table = summarise(out, args.algos, args.seeds)
+    kept = kept_runs(out, args.algos, args.seeds)
+    table = summarise(kept)
     report = {"command": command, "minutes": args.minutes, "env_id": args.env, "table": table}
     (out / "benchmark.json").write_text(json.dumps(report, indent=1) + "\n")
-    runs = [r for algo in args.algos for r in kept_runs(out, algo, args.seeds)]
-    write_table(out, table, runs, command, args.minutes)
-    plot(out, args.algos, args.seeds)
+    write_table(out, table, [r for runs in kept.values() for r in runs], command, args.minutes)
+    plot(out, kept)
     print((out / "benchmark.md").read_text())
     return report
 
