@@ -53,6 +53,13 @@ BRANCH_STEPS = 5_000_000
 CHECK_EVERY = 1_000_000
 ESTIMATION_WEIGHT = -3.0  # the recipe's best trial: active_critic_robot_w3
 CRITIC = "privileged_critic:True"  # every run's critic sees the privileged terrain (the recipe's best trials)
+# The staged schedule after each branch (RMA / A-RMA; zoo.train --stage), for both partners alike:
+# (i) the policy frozen while the estimator catches up with itself in the loop, then (ii) the estimator
+# frozen while the policy fine-tunes against it. No-SE's policy never reads the estimate: not staged.
+STAGES = (("estfit", "estimator", 2_000_000), ("staged", "policy", 3_000_000))  # (tag, zoo stage, env steps)
+STAGED = ("passive", "active", "active_roughness", "active_joint")
+STAGE_SCORED_SEEDS: tuple[int, ...] = ()  # seeds whose intermediate stage is scored too (~4 min each); its
+# walk checks (the estimate's error on held-out robots every 1M steps) measure it on every seed
 
 VARIANTS = {  # label -> env id
     "nose": "ASMP-Go1-NoSE-v0",
@@ -83,12 +90,19 @@ def plan(
     out: Path = OUT,
     env_kwargs: tuple[str, ...] = (),
     params: tuple[str, ...] = (),
+    stage_steps: tuple[int, ...] | None = None,
+    staged: tuple[str, ...] = STAGED,
+    scored_seeds: tuple[int, ...] = STAGE_SCORED_SEEDS,
 ) -> list[Trial]:
     """Every run in the order it trains: per seed, the Passive-SE base, its four branches, then
-    No-SE's base and branch. ``env_kwargs`` / ``params`` go to every run (the tests shrink it)."""
-    runs = []
+    No-SE's base and branch; then the stages of ``staged`` variants' branches, seed by seed
+    (``stage_steps`` overrides the steps of ``STAGES``; the intermediate stages are scored on
+    ``scored_seeds`` only, the last on every seed). ``env_kwargs`` / ``params`` go to every run
+    (the tests shrink it)."""
+    runs, stage_runs = [], []
     common = dict(logs=logs, out=out, walk_checks=check_every, params=params)
     env_kwargs = (*env_kwargs, CRITIC)
+    steps_of = stage_steps or tuple(n for *_, n in STAGES)
     for s in seeds:
         base = {
             v: Trial(f"{v}_base_s{s}", VARIANTS[v], f"{v}_base_s{s}", steps=base_steps, warm_start=None, seed=s,
@@ -100,13 +114,33 @@ def plan(
             if v in ("passive", "nose"):
                 runs.append(source)
             weight = (f"reward_scale:{ESTIMATION_WEIGHT}",) if v.startswith("active") else ()
-            # warm_start names the base's log folder here; run() points it at the base's final run folder
-            runs.append(
-                Trial(f"{v}_s{s}", VARIANTS[v], f"passive_s{s}", steps=branch_steps,
-                      warm_start=str(source.log_folder), seed=s, env_kwargs=(*env_kwargs, ROBOT_MU, *weight),
-                      before=f"+{base_steps / 1e6:g}M {source.name}", what=f"{VARIANTS[v]}, the recipe", **common)
-            )  # fmt: skip
-    return runs
+            # warm_start names the source's log folder here; resolved() points it at the run to start from
+            branch = Trial(f"{v}_s{s}", VARIANTS[v], f"passive_s{s}", steps=branch_steps,
+                           warm_start=str(source.log_folder), seed=s, env_kwargs=(*env_kwargs, ROBOT_MU, *weight),
+                           before=f"+{base_steps / 1e6:g}M {source.name}", what=f"{VARIANTS[v]}, the recipe", **common)
+            runs.append(branch)  # fmt: skip
+            if v not in staged:
+                continue
+            before = f"{branch.before}, +{branch_steps / 1e6:g}M {branch.name}"
+            for (tag, stage, _), n in zip(STAGES, steps_of, strict=True):
+                scored = stage == STAGES[-1][1] or s in scored_seeds
+                branch = Trial(f"{v}_{tag}_s{s}", VARIANTS[v], f"passive_{tag}_s{s}", steps=n,
+                               warm_start=str(branch.log_folder), seed=s, env_kwargs=branch.env_kwargs, stage=stage,
+                               before=before, what=f"{branch.name}, then {STAGE_WHAT[stage]}", scored=scored,
+                               **common)
+                stage_runs.append(branch)  # fmt: skip
+                before = f"{before}, +{n / 1e6:g}M {branch.name}"
+    return runs + stage_runs
+
+
+STAGE_WHAT = {"estimator": "the policy frozen while the estimator learns", "policy": "the estimator frozen while the "
+              "policy fine-tunes"}  # fmt: skip
+
+
+def stage_of(trial: Trial) -> str:
+    """``branch`` or a tag of ``STAGES``."""
+    rest = trial.name.rsplit("_s", 1)[0]
+    return next((tag for tag, *_ in STAGES if rest.endswith(f"_{tag}")), "branch")
 
 
 def branches(runs: list[Trial]) -> list[Trial]:
@@ -114,17 +148,24 @@ def branches(runs: list[Trial]) -> list[Trial]:
 
 
 def base_of(trial: Trial, runs: list[Trial]) -> Trial | None:
-    """The base a branch warm-starts from (named by its log folder, or once resolved its run folder)."""
-    return next(
-        (b for b in runs if b.warm_start is None and trial.warm_start in (str(b.log_folder), str(b.run_dir))), None
-    )
+    """The run a branch or stage warm-starts from (named by its log folder, or once resolved the
+    folder it starts from)."""
+    return next((b for b in runs if b is not trial and trial.warm_start in _start_folders(b)), None)
+
+
+def _start_folders(source: Trial) -> tuple[str, ...]:
+    return (str(source.log_folder), str(source.run_dir), str(kept(source)))
 
 
 def resolved(trial: Trial, runs: list[Trial]) -> Trial:
-    """A branch with its warm start pointed at its base's newest run folder (a resumed base
-    finishes in ``<env>_2``, ...)."""
-    base = base_of(trial, runs)
-    return trial if base is None else replace(trial, warm_start=str(base.run_dir))
+    """A run with its warm start pointed at its source's newest run folder (a resumed base
+    finishes in ``<env>_2``, ...), or for a kept branch at its kept folder (the log folders may
+    not outlive a session; a base is not kept with its model)."""
+    source = base_of(trial, runs)
+    if source is None:
+        return trial
+    folder = shown(kept(source)) if "_base_" not in source.name and is_kept(source) else source.run_dir
+    return replace(trial, warm_start=str(folder))
 
 
 def kept(trial: Trial) -> Path:
@@ -142,7 +183,8 @@ def is_kept(trial: Trial) -> bool:
     folder = kept(trial)
     if "_base_" in trial.name:
         return (folder / "walk_checks.json").is_file()
-    return (folder / f"{trial.env}.zip").is_file() and (trial.out / "estimation" / f"{trial.name}.json").is_file()
+    scored = not trial.scored or (trial.out / "estimation" / f"{trial.name}.json").is_file()
+    return (folder / f"{trial.env}.zip").is_file() and scored
 
 
 def keep(trial: Trial) -> Path:
@@ -195,7 +237,7 @@ def run(runs: list[Trial], eval_args: tuple[str, ...] = ()) -> None:
             print(f"{t.name}: kept in {kept(t)}")
             continue
         train(t)
-        if "_base_" not in t.name:
+        if "_base_" not in t.name and t.scored:
             evaluate(t, extra=eval_args)
         keep(t)
 
@@ -205,7 +247,9 @@ def branches_of(base: Trial, runs: list[Trial]) -> list[Trial]:
 
 
 def _variant(trial: Trial) -> str:
-    return trial.name.rsplit("_s", 1)[0]
+    rest = trial.name.rsplit("_s", 1)[0]
+    stage = stage_of(trial)
+    return rest if stage == "branch" else rest.removesuffix(f"_{stage}")
 
 
 def _estimation(trial: Trial) -> dict | None:
@@ -221,13 +265,19 @@ def _checks(run_dir: Path) -> list[dict]:
 def curve(trial: Trial, runs: list[Trial]) -> list[dict]:
     """The branch's checks after its base's, on the steps of the whole schedule (from the kept runs)."""
     folder = kept(trial)
-    report_file = folder / "warm_start.json"
     base = base_of(trial, runs)
-    if base is None or not report_file.is_file():
-        return _checks(folder)
-    offset = json.loads(report_file.read_text())["source_timesteps"]
-    rows = [dict(r, stage="base") for r in _checks(kept(base))]
-    return rows + [dict(r, stage="branch", timesteps=r["timesteps"] + offset) for r in _checks(folder)]
+    own = "base" if "_base_" in trial.name else stage_of(trial)
+    if base is None:
+        return [dict(r, stage=own) for r in _checks(folder)]
+    before = curve(base, runs)
+    offset = chain_steps(base, runs)
+    return before + [dict(r, stage=own, timesteps=r["timesteps"] + offset) for r in _checks(folder)]
+
+
+def chain_steps(trial: Trial, runs: list[Trial]) -> int:
+    """Env steps of the whole schedule up to the end of ``trial`` (its sources' and its own)."""
+    source = base_of(trial, runs)
+    return trial.steps + (chain_steps(source, runs) if source is not None else 0)
 
 
 def interval(values) -> tuple[float, float, float]:
@@ -236,16 +286,21 @@ def interval(values) -> tuple[float, float, float]:
     return bootstrap_interval(list(values))
 
 
-def summarise(runs: list[Trial]) -> dict:
-    """Per variant and seed: final scores, ratios to the same seed's Passive-SE, the curve; and the
-    mean and bootstrap 95 % interval over seeds."""
-    per_seed: dict[str, dict[int, dict]] = {}
+STAGE_ORDER = ("branch", *(tag for tag, *_ in STAGES))
+
+
+def summarise(runs: list[Trial], stage: str | None = None) -> dict:
+    """Per variant and seed: final scores, ratios to the same seed's Passive-SE at the same stage,
+    the curve; and the mean and bootstrap 95 % interval over seeds. Each variant at ``stage``, or
+    (None) at the last stage of the schedule that has a scored run."""
+    per_stage: dict[tuple[str, str], dict[int, dict]] = {}
     for t in branches(runs):
         r = _estimation(t)
-        ref = _estimation(next(p for p in runs if p.name == t.partner))
+        partner = next((p for p in runs if p.name == t.partner), None)
+        ref = _estimation(partner) if partner is not None else None
         if r is None or ref is None or not is_kept(t):
             continue
-        row = {"seed": t.seed, "run": shown(kept(t)), "steps": t.steps, "curve": curve(t, runs)}
+        row = {"seed": t.seed, "run": shown(kept(t)), "steps": chain_steps(t, runs), "curve": curve(t, runs)}
         for measure in ("on_policy", "refit"):
             g, rg = r[measure]["grid"], ref[measure]["grid"]
             for loss in ("friction_loss", "roughness_loss"):
@@ -257,12 +312,17 @@ def summarise(runs: list[Trial]) -> dict:
             speed_error=g["mean_speed_error"], falls_at_mu_ge_half=g["falls_at_mu_ge_0.5"], robots=g["robots"],
             error_histogram=g["error_histogram"],
         )  # fmt: skip
-        per_seed.setdefault(_variant(t), {})[t.seed] = row
+        per_stage.setdefault((_variant(t), stage_of(t)), {})[t.seed] = row
     summary = {}
-    for v, rows in per_seed.items():
+    for v in VARIANTS:
+        stages = [st for st in STAGE_ORDER if (v, st) in per_stage and (stage is None or st == stage)]
+        if not stages:
+            continue
+        rows = per_stage[(v, stages[-1])]
         keys = [k for k, x in next(iter(rows.values())).items() if isinstance(x, (int, float)) and k != "seed"]
         summary[v] = {
             "env_id": VARIANTS[v],
+            "stage": stages[-1],
             "seeds": sorted(rows),
             "mean_and_interval": {k: interval(r[k] for r in rows.values()) for k in keys},
             "per_seed": rows,
@@ -295,7 +355,7 @@ def figure8_table(summary: dict) -> str:
         falls = sum(r["falls_at_mu_ge_half"] for r in summary[v]["per_seed"].values())
         robots = sum(r["robots"] for r in summary[v]["per_seed"].values())
         cells = [
-            f"`{VARIANTS[v]}`", str(len(summary[v]["seeds"])),
+            f"`{VARIANTS[v]}` ({summary[v]['stage']})", str(len(summary[v]["seeds"])),
             f"{_fmt(m['on_policy_friction_loss_ratio'])} / {_fmt(m['refit_friction_loss_ratio'])}",
             f"{_fmt(m['on_policy_roughness_loss_ratio'])} / {_fmt(m['refit_roughness_loss_ratio'])}",
             _fmt(m["torque_penalty"]), _fmt(m["foot_slip_speed"], 3), _fmt(m["speed_error"], 3),
@@ -315,7 +375,7 @@ def figure5_table(summary: dict) -> str:
     for v in FIGURE5:
         if v in summary:
             m = summary[v]["mean_and_interval"]
-            cells = [f"`{VARIANTS[v]}`", str(len(summary[v]["seeds"])), _fmt(m["speed_error"], 3),
+            cells = [f"`{VARIANTS[v]}` ({summary[v]['stage']})", str(len(summary[v]["seeds"])), _fmt(m["speed_error"], 3),
                      _fmt(m["on_policy_friction_loss"], 3), _fmt(m["refit_friction_loss"], 3),
                      _fmt(m["on_policy_roughness_loss"], 3)]  # fmt: skip
             lines.append("| " + " | ".join(cells) + " |")
@@ -362,7 +422,8 @@ def plot_figure5(summary: dict, path: Path) -> None:
 def figures(runs: list[Trial], out: Path = OUT) -> dict:
     summary = summarise(runs)
     out.mkdir(parents=True, exist_ok=True)
-    (out / "paper.json").write_text(json.dumps(summary, indent=1) + "\n")
+    by_stage = {st: summarise(runs, st) for st in STAGE_ORDER}
+    (out / "paper.json").write_text(json.dumps({**summary, "by_stage": by_stage}, indent=1) + "\n")
     tables = "## Figure 5\n\n" + figure5_table(summary) + "\n\n## Figure 8\n\n" + figure8_table(summary) + "\n"
     (out / "tables.md").write_text(tables)
     plot_figure5(summary, out / "figure5.png")
@@ -390,23 +451,30 @@ def package_agent(trial: Trial, dest: Path, quick: bool = False) -> Path:
     return folder
 
 
-def agents(runs: list[Trial], dest: Path = AGENTS, quick: bool = False) -> dict:
-    """The median seed of every variant (by the loss it is meant to improve), packaged; a table."""
+def agents(runs: list[Trial], dest: Path = AGENTS, quick: bool = False, variants: tuple[str, ...] = ()) -> dict:
+    """The median seed of every variant (by the loss it is meant to improve), packaged; a table.
+    ``variants``: package only these, keeping the others' entries of ``agents.json``."""
     summary = summarise(runs)
-    chosen = {}
+    known = dest / "agents.json"
+    chosen = json.loads(known.read_text()) if variants and known.is_file() else {}
     for v in VARIANTS:
-        if v not in summary:
+        if v not in summary or (variants and v not in variants):
             continue
         key = "on_policy_" + MAIN_LOSS.get(v, "friction_loss")
         seed = median_seed(summary[v]["per_seed"], key)
-        trial = resolved(next(t for t in branches(runs) if t.name == f"{v}_s{seed}"), runs)  # the command as it ran
+        stage = summary[v]["stage"]
+        name = f"{v}_s{seed}" if stage == "branch" else f"{v}_{stage}_s{seed}"
+        trial = resolved(next(t for t in branches(runs) if t.name == name), runs)  # the command as it ran
         folder = package_agent(trial, dest, quick=quick)
-        chosen[v] = {"folder": str(folder.relative_to(dest)), "seed": seed, "by": key, "seeds": summary[v]["seeds"]}
+        chosen[v] = {"folder": str(folder.relative_to(dest)), "seed": seed, "by": key, "seeds": summary[v]["seeds"],
+                     "stage": stage}  # fmt: skip
         chosen[v]["scores"] = {k: summary[v]["per_seed"][seed][k] for k in (key, "speed_error", "torque_penalty")}
-        chosen[v]["base_command"] = "python " + shlex.join(
-            next(t for t in runs if t.name == f"{'nose' if v == 'nose' else 'passive'}_base_s{seed}").command()
-        )
-        chosen[v]["command"] = "python " + shlex.join(trial.command())
+        chain = [trial]
+        while (source := base_of(chain[0], runs)) is not None:
+            chain.insert(0, resolved(source, runs))
+        chosen[v]["base_command"] = "python " + shlex.join(chain[0].command())
+        chosen[v]["commands"] = ["python " + shlex.join(t.command()) for t in chain[1:]]
+        chosen[v]["command"] = chosen[v]["commands"][-1]
     (dest / "agents.json").write_text(json.dumps(chosen, indent=1) + "\n")
     write_agents_readme(chosen, dest)
     return chosen
@@ -429,7 +497,7 @@ def agents_table(chosen: dict, dest: Path) -> str:
         cells = [
             f"`{entry['folder']}`", f"seeds {', '.join(map(str, entry['seeds']))}: seed {entry['seed']}",
             f"{entry['by']} {score:.3f}", f"{tracking}, {falls} falls",
-            f"`{entry['base_command']}`, then `{entry['command']}`",
+            f"`{entry['base_command']}`, then " + ", then ".join(f"`{c}`" for c in entry.get("commands", [entry["command"]])),
         ]  # fmt: skip
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)
@@ -450,9 +518,13 @@ def write_agents_readme(chosen: dict, dest: Path) -> None:
 def main(argv: list[str] | None = None) -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("action", choices=["run", "figures", "agents", "list"])
-    p.add_argument("--seeds", type=int, nargs="+", default=list(SEEDS))
+    p.add_argument("--seeds", type=int, nargs="+", default=list(SEEDS), help="in the order they train")
+    p.add_argument("--staged", nargs="+", default=list(STAGED), choices=STAGED,
+                   help="the variants whose branches are staged (default: all four)")  # fmt: skip
+    p.add_argument("--variants", nargs="+", choices=list(VARIANTS), default=None,
+                   help="agents: package only these variants (the others' entries are kept)")  # fmt: skip
     args = p.parse_args(argv)
-    runs = plan(seeds=args.seeds)
+    runs = plan(seeds=args.seeds, staged=tuple(args.staged))
     if args.action == "list":
         for t in runs:
             print(f"{t.name}: python {shlex.join(resolved(t, runs).command())}")
@@ -462,7 +534,7 @@ def main(argv: list[str] | None = None) -> None:
     elif args.action == "figures":
         figures(runs)
     else:
-        print(json.dumps(agents(runs), indent=1))
+        print(json.dumps(agents(runs, variants=tuple(args.variants or ())), indent=1))
 
 
 if __name__ == "__main__":

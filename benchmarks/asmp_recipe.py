@@ -68,6 +68,8 @@ class Trial:
     logs: Path = LOGS  # the trial trains in <logs>/<name>/
     out: Path = OUT  # trials.json and estimation/<name>.json go here
     walk_checks: int | None = None  # zoo.train --walk-checks (training curves)
+    stage: str | None = None  # zoo.train --stage: estimator (policy frozen) or policy (estimator frozen)
+    scored: bool = True  # scored by zoo.evaluate_estimation once trained
 
     @property
     def log_folder(self) -> Path:
@@ -86,6 +88,8 @@ class Trial:
             cmd += ["--walk-checks", str(self.walk_checks)]
         if self.warm_start:
             cmd += ["--warm-start", self.warm_start]
+        if self.stage:
+            cmd += ["--stage", self.stage]
         if self.env_kwargs:
             cmd += ["--env-kwargs", *self.env_kwargs]
         if self.params:

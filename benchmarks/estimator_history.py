@@ -57,7 +57,7 @@ def main(argv: list[str] | None = None) -> dict:
     p.add_argument("--roughness", type=float, nargs="+", default=list(default.roughness))
     p.add_argument("--robots", type=int, default=default.robots)
     p.add_argument("--seconds", type=float, default=default.seconds)
-    p.add_argument("--refit-max-epochs", type=int, default=40)
+    p.add_argument("--refit-max-epochs", type=int, default=30)
     p.add_argument("--force", action="store_true")
     args = p.parse_args(argv)
     labels = args.labels or [r.name for r in args.runs]

@@ -50,7 +50,8 @@ def main(argv: list[str] | None = None) -> dict:
                    "the speed error is then against each robot's own command")  # fmt: skip
     p.add_argument("--seed", type=int, default=default.seed)
     p.add_argument("--refit-stride", type=int, default=4, help="use every n-th valid step for the refit")
-    p.add_argument("--refit-max-epochs", type=int, default=40)
+    p.add_argument("--refit-max-epochs", type=int, default=30,
+                   help="the refit's epochs (its learning rate is cosine-annealed to 0 over them)")  # fmt: skip
     p.add_argument("--force", action="store_true", help="recompute runs that already have a result file")
     p.add_argument("--no-summary", action="store_true",
                    help="write each run's JSON only (no summary.json, no figures): for drivers that score one run "

@@ -28,6 +28,12 @@ HOOK = "zoo.hooks.batched_env"
 
 
 ASYMMETRIC_POLICY = "asmp_envs.policies.AsymmetricActorCriticPolicy"
+# The staged schedule (zoo.train --stage): what each stage freezes.
+STAGES = {
+    "estimator": "the policy is frozen (PPO learning rate 0, normalisation fixed); the estimator learns "
+    "from rollouts it acts in",
+    "policy": "the estimator is frozen (no estimator updates); the policy fine-tunes against it",
+}
 
 
 def hook_options(wrappers: Any) -> dict[str, Any] | None:
@@ -61,6 +67,7 @@ class ASMPExperimentManager(ExperimentManager):
     extra_callbacks: list = []  # appended to every run's callbacks (the benchmarks use it)
     warm_start: str | None = None  # a run folder whose policy, normalisation and estimator start this run
     walk_check_every: int | None = None  # env steps between zoo.walk_check checks (zoo.train --walk-checks)
+    stage: str | None = None  # one of STAGES (zoo.train --stage), None: policy and estimator both learn
 
     def setup_experiment(self):
         Path(self.save_path).mkdir(parents=True, exist_ok=True)
@@ -70,9 +77,24 @@ class ASMPExperimentManager(ExperimentManager):
             report = warm_start(result[0], self.warm_start)
             (Path(self.save_path) / "warm_start.json").write_text(json.dumps(report, indent=2) + "\n")
             print("Warm start: " + report["summary"])
+        if result is not None and self.stage is not None:
+            self._apply_stage(result[0])
         return result
 
+    def _apply_stage(self, model: BaseAlgorithm) -> None:
+        if not has_estimator_env(model.get_env()):
+            raise SystemExit(f"--stage {self.stage} needs an ASMP-Go1-* id (a run with an estimator)")
+        if self.stage == "estimator":
+            norm = unwrap_vec_normalize(model.get_env())
+            if norm is not None:  # the policy's inputs must not drift either
+                norm.training = False
+        report = {"stage": self.stage, "what": STAGES[self.stage], "learning_rate": model.learning_rate}
+        (Path(self.save_path) / "stage.json").write_text(json.dumps(report, indent=2, default=str) + "\n")
+        print(f"Stage {self.stage}: {STAGES[self.stage]}")
+
     def _preprocess_hyperparams(self, hyperparams: dict[str, Any]):
+        if self.stage == "estimator":  # PPO's updates move nothing; the estimator has its own optimiser
+            hyperparams["learning_rate"] = 0.0
         self.batched_num_envs = hook_num_envs(hyperparams.get("vec_env_wrapper"))
         options = hook_options(hyperparams.get("vec_env_wrapper")) or {}
         if options.get("privileged_critic") or self.env_kwargs.get("privileged_critic"):
@@ -101,6 +123,10 @@ class ASMPExperimentManager(ExperimentManager):
                 cb.save_freq = self.save_freq if self.save_freq > 0 else 0
                 if self.continue_training:
                     cb.resume_from = self.trained_agent
+                if self.stage == "policy":
+                    cb.trainer_kwargs["updates_per_rollout"] = 0  # still records and scores held-out robots
+        if self.stage is not None and not any(isinstance(cb, EstimatorCallback) for cb in self.callbacks):
+            raise SystemExit(f"--stage {self.stage} needs the EstimatorCallback of an ASMP-Go1-* config")
 
     def _walk_check(self):
         """Training curves for every run: speed error, falls and estimate error on held-out robots

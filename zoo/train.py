@@ -15,6 +15,13 @@ Every rl-zoo3 flag works (``-f``, ``-P``, ``--env-kwargs``, ``-params``, ``-opti
 refused. ``--warm-start RUN`` is the deliberate way: a new run (step 0, its own schedule) that
 starts from RUN's final model (else its newest complete checkpoint), normalisation and
 estimator, and writes what it took to ``warm_start.json`` in the new run folder.
+``--stage estimator`` / ``--stage policy`` make a run one stage of RMA's and A-RMA's staged
+schedule (Kumar et al. 2021, 2022), after a joint stage that trained both: ``estimator`` freezes
+the policy (PPO's learning rate 0, the observation and return normalisation fixed) while the
+concurrent estimator goes on learning from rollouts it acts in itself; ``policy`` freezes the
+estimator (no estimator updates) while the policy fine-tunes, rewarded for making *that*
+estimator right. Both need ``--warm-start`` (or ``-i``) and an ASMP id; the stage is written to
+``stage.json`` in the run folder.
 ``--walk-checks N`` runs ``zoo.walk_check`` every N env steps (64 held-out robots at 1 m/s: speed
 error, falls, estimate error) into ``<run>/walk_checks.json``, carried over by ``-i``.
 """
@@ -29,7 +36,7 @@ import rl_zoo3.train
 
 import asmp_envs  # noqa: F401  (registers the ids)
 from asmp_envs.estimation.training import latest_checkpoint
-from zoo.exp_manager import ASMPExperimentManager
+from zoo.exp_manager import STAGES, ASMPExperimentManager
 
 DEFAULT_ENV = "ASMP-Go1-Active-v0"
 DEFAULT_EVAL_FREQ = 2_000_000  # env steps (all robots)
@@ -83,6 +90,16 @@ def build_argv(argv: list[str]) -> list[str]:
         i = next(i for i, a in enumerate(argv) if a == "--warm-start" or a.startswith("--warm-start="))
         del argv[i : i + (1 if "=" in argv[i] else 2)]
         ASMPExperimentManager.warm_start = source
+    ASMPExperimentManager.stage = None
+    if _has(argv, "--stage"):
+        stage = _value(argv, "--stage")
+        if stage not in STAGES:
+            raise SystemExit(f"--stage takes one of {', '.join(STAGES)}, got {stage!r}")
+        if ASMPExperimentManager.warm_start is None and not _has(argv, "-i", "--trained-agent"):
+            raise SystemExit(f"--stage {stage} continues a trained run: pass --warm-start RUN (or -i / --resume)")
+        i = next(i for i, a in enumerate(argv) if a == "--stage" or a.startswith("--stage="))
+        del argv[i : i + (1 if "=" in argv[i] else 2)]
+        ASMPExperimentManager.stage = stage
     ASMPExperimentManager.walk_check_every = None
     if _has(argv, "--walk-checks"):
         value = _value(argv, "--walk-checks")

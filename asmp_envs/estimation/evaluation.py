@@ -332,19 +332,27 @@ def refit(
     history_length: int,
     hidden_sizes: tuple[int, ...],
     stride: int = 4,
-    max_epochs: int = 40,
-    patience: int = 3,
+    max_epochs: int = 30,
     batch_size: int = 1024,
     learning_rate: float = 1e-3,
+    max_grad_norm: float = 1.0,
     seed: int = 0,
     show_progress: bool = True,
 ) -> dict[str, Any]:
     """Fit a fresh estimator on the frozen policy's data; score it on held-out robots.
 
-    Robots ``i % 5 == 0`` are held out for the score, ``i % 5 == 1`` decide when to stop (the
-    validation loss has not improved for ``patience`` epochs), the rest train. Every
-    ``stride``-th valid step is used.
+    Robots ``i % 5 == 0`` are held out for the score, ``i % 5 == 1`` pick the epoch whose weights
+    are scored (the lowest validation loss), the rest train. Every ``stride``-th valid step is used.
+
+    The schedule is fixed so that two scorings of one agent agree: ``max_epochs`` epochs of Adam
+    with the learning rate annealed from ``learning_rate`` to 0 on a cosine, and gradients clipped
+    at ``max_grad_norm``. An earlier version stopped after 3 epochs without improvement at a
+    constant learning rate: on two rollouts of the same agent that differed by 0.3 % its
+    validation loss spiked (0.58 -> 1.08) and stopped at epoch 6 in one scoring and ran 40 in the
+    other, and the refit friction loss came out 0.256 against 0.085.
     """
+    if max_epochs < 1:
+        raise ValueError(f"max_epochs must be >= 1, got {max_epochs}")
     n = rollouts[0].obs.shape[1]
     robots = np.arange(n)
     split = {"train": robots[robots % 5 >= 2], "val": robots[robots % 5 == 1], "test": robots[robots % 5 == 0]}
@@ -354,6 +362,8 @@ def refit(
         torch.manual_seed(seed)
         est = Estimator(history_length, hidden_sizes)
     opt = torch.optim.Adam(est.parameters(), lr=learning_rate)
+    steps_per_epoch = -(-len(data["train"]) // batch_size)
+    schedule = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=max(max_epochs * steps_per_epoch, 1))
     scale = est.target_scale
 
     def loss_on(d: _Histories) -> float:
@@ -365,7 +375,7 @@ def refit(
                 count += len(hist)
         return total / max(count, 1)
 
-    best, best_state, bad, curve = np.inf, None, 0, []
+    best, best_state, curve = np.inf, None, []
     bar = tqdm(range(max_epochs), desc="refit", leave=False, disable=not show_progress)
     for _ in bar:
         est.train()
@@ -375,22 +385,22 @@ def refit(
             loss = ((est(hist) - target / scale) ** 2).mean(dim=0).sum()
             opt.zero_grad(set_to_none=True)
             loss.backward()
+            torch.nn.utils.clip_grad_norm_(est.parameters(), max_grad_norm)
             opt.step()
+            schedule.step()
         val = loss_on(data["val"])
         curve.append(val)
         bar.set_postfix(val=f"{val:.4f}")
-        if val < best - 1e-5:
-            best, bad = val, 0
+        if val < best:
+            best = val
             best_state = {k: v.clone() for k, v in est.state_dict().items()}
-        else:
-            bad += 1
-            if bad >= patience:
-                break
     est.load_state_dict(best_state)
     est.eval()
     result: dict[str, Any] = {
         "epochs": len(curve),
+        "best_epoch": int(np.argmin(curve)) + 1,
         "validation_curve": curve,
+        "schedule": f"Adam, lr {learning_rate:g} cosine-annealed to 0 over {max_epochs} epochs, grad norm {max_grad_norm:g}",
         "samples": {k: len(v) for k, v in data.items()},
         "hidden_sizes": list(hidden_sizes),
         "history_length": history_length,
