@@ -21,10 +21,10 @@ from stable_baselines3.common.base_class import BaseAlgorithm
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
 import asmp_envs  # noqa: F401  (registers the ids)
+from asmp_envs.checkpoints import estimator_checkpoint_for
 from asmp_envs.envs.vector import Go1SB3VecEnv
 from asmp_envs.estimation.concurrent import EstimationConfig
 from asmp_envs.estimation.estimator import Estimator, estimator_from_checkpoint
-from asmp_envs.estimation.training import estimator_checkpoint_for
 from asmp_envs.estimation.wrappers import EstimatorVecEnv, split_kwargs
 
 
@@ -68,11 +68,28 @@ class Agent:
         return obs_rms
 
 
+class RunConfigLoader(yaml.SafeLoader):
+    """YAML's safe loader plus the one Python tag rl-zoo3 writes into ``config.yml``
+    (``!!python/object/apply:collections.OrderedDict``, a list of key-value pairs). Any other
+    Python tag is refused: reading a run's settings must not construct arbitrary objects."""
+
+
+def _ordered_dict(loader: yaml.SafeLoader, node: yaml.Node) -> dict[str, Any]:
+    (pairs,) = loader.construct_sequence(node, deep=True) if isinstance(node, yaml.SequenceNode) else ([],)
+    return dict(pairs)
+
+
+RunConfigLoader.add_constructor("tag:yaml.org,2002:python/object/apply:collections.OrderedDict", _ordered_dict)
+
+
 def _load_yaml(path: Path) -> dict[str, Any]:
     if not path.is_file():
         return {}
     with open(path) as f:
-        return dict(yaml.load(f, Loader=yaml.UnsafeLoader) or {})  # rl-zoo3 writes OrderedDicts
+        try:
+            return dict(yaml.load(f, Loader=RunConfigLoader) or {})
+        except yaml.constructor.ConstructorError as e:
+            raise ValueError(f"{path}: refusing a YAML tag that would construct a Python object ({e.problem})") from e
 
 
 def hook_task_kwargs(config_path: Path) -> dict[str, Any]:

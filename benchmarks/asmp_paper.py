@@ -56,7 +56,7 @@ CRITIC = "privileged_critic:True"  # every run's critic sees the privileged terr
 # The staged schedule after each branch (RMA / A-RMA; zoo.train --stage), for both partners alike:
 # (i) the policy frozen while the estimator catches up with itself in the loop, then (ii) the estimator
 # frozen while the policy fine-tunes against it. No-SE's policy never reads the estimate: not staged.
-STAGES = (("estfit", "estimator", 2_000_000), ("staged", "policy", 3_000_000))  # (tag, zoo stage, env steps)
+STAGES = (("estfit", "estimator", 1_000_000), ("staged", "policy", 3_000_000))  # (tag, zoo stage, env steps)
 STAGED = ("passive", "active", "active_roughness", "active_joint")
 STAGE_SCORED_SEEDS: tuple[int, ...] = ()  # seeds whose intermediate stage is scored too (~4 min each); its
 # walk checks (the estimate's error on held-out robots every 1M steps) measure it on every seed
@@ -115,19 +115,38 @@ def plan(
                 runs.append(source)
             weight = (f"reward_scale:{ESTIMATION_WEIGHT}",) if v.startswith("active") else ()
             # warm_start names the source's log folder here; resolved() points it at the run to start from
-            branch = Trial(f"{v}_s{s}", VARIANTS[v], f"passive_s{s}", steps=branch_steps,
-                           warm_start=str(source.log_folder), seed=s, env_kwargs=(*env_kwargs, ROBOT_MU, *weight),
-                           before=f"+{base_steps / 1e6:g}M {source.name}", what=f"{VARIANTS[v]}, the recipe", **common)
+            branch = Trial(
+                f"{v}_s{s}",
+                VARIANTS[v],
+                f"passive_s{s}",
+                steps=branch_steps,
+                warm_start=str(source.log_folder),
+                seed=s,
+                env_kwargs=(*env_kwargs, ROBOT_MU, *weight),
+                before=f"+{base_steps / 1e6:g}M {source.name}",
+                what=f"{VARIANTS[v]}, the recipe",
+                **common,
+            )
             runs.append(branch)  # fmt: skip
             if v not in staged:
                 continue
             before = f"{branch.before}, +{branch_steps / 1e6:g}M {branch.name}"
             for (tag, stage, _), n in zip(STAGES, steps_of, strict=True):
                 scored = stage == STAGES[-1][1] or s in scored_seeds
-                branch = Trial(f"{v}_{tag}_s{s}", VARIANTS[v], f"passive_{tag}_s{s}", steps=n,
-                               warm_start=str(branch.log_folder), seed=s, env_kwargs=branch.env_kwargs, stage=stage,
-                               before=before, what=f"{branch.name}, then {STAGE_WHAT[stage]}", scored=scored,
-                               **common)
+                branch = Trial(
+                    f"{v}_{tag}_s{s}",
+                    VARIANTS[v],
+                    f"passive_{tag}_s{s}",
+                    steps=n,
+                    warm_start=str(branch.log_folder),
+                    seed=s,
+                    env_kwargs=branch.env_kwargs,
+                    stage=stage,
+                    before=before,
+                    what=f"{branch.name}, then {STAGE_WHAT[stage]}",
+                    scored=scored,
+                    **common,
+                )
                 stage_runs.append(branch)  # fmt: skip
                 before = f"{before}, +{n / 1e6:g}M {branch.name}"
     return runs + stage_runs
@@ -191,6 +210,8 @@ def keep(trial: Trial) -> Path:
     """Copy what the figures and the agents need from the run's log folders into ``kept(trial)``."""
     import torch
 
+    from asmp_envs.estimation.estimator import load_checkpoint
+
     src, folder = trial.run_dir, kept(trial)
     folder.mkdir(parents=True, exist_ok=True)
     first = src.parent / f"{trial.env}_1"  # a resumed run's first folder holds warm_start.json
@@ -201,7 +222,7 @@ def keep(trial: Trial) -> Path:
         return folder
     (folder / trial.env).mkdir(exist_ok=True)
     copy_run_settings(src, folder, trial.env)
-    ckpt = torch.load(src / "estimator.pt", map_location="cpu", weights_only=False)
+    ckpt = load_checkpoint(src / "estimator.pt")
     torch.save(dict(ckpt, optimizer=None), folder / "estimator.pt")  # the optimiser state is 2/3 of the file
     slim_model(src / f"{trial.env}.zip", folder / f"{trial.env}.zip")  # last: its presence marks the run kept
     return folder
@@ -375,7 +396,8 @@ def figure5_table(summary: dict) -> str:
     for v in FIGURE5:
         if v in summary:
             m = summary[v]["mean_and_interval"]
-            cells = [f"`{VARIANTS[v]}` ({summary[v]['stage']})", str(len(summary[v]["seeds"])), _fmt(m["speed_error"], 3),
+            cells = [f"`{VARIANTS[v]}` ({summary[v]['stage']})", str(len(summary[v]["seeds"])),
+                     _fmt(m["speed_error"], 3),
                      _fmt(m["on_policy_friction_loss"], 3), _fmt(m["refit_friction_loss"], 3),
                      _fmt(m["on_policy_roughness_loss"], 3)]  # fmt: skip
             lines.append("| " + " | ".join(cells) + " |")
@@ -497,7 +519,8 @@ def agents_table(chosen: dict, dest: Path) -> str:
         cells = [
             f"`{entry['folder']}`", f"seeds {', '.join(map(str, entry['seeds']))}: seed {entry['seed']}",
             f"{entry['by']} {score:.3f}", f"{tracking}, {falls} falls",
-            f"`{entry['base_command']}`, then " + ", then ".join(f"`{c}`" for c in entry.get("commands", [entry["command"]])),
+            f"`{entry['base_command']}`, then "
+            + ", then ".join(f"`{c}`" for c in entry.get("commands", [entry["command"]])),
         ]  # fmt: skip
         lines.append("| " + " | ".join(cells) + " |")
     return "\n".join(lines)

@@ -27,7 +27,7 @@ import time
 from dataclasses import dataclass
 from pathlib import Path
 
-from asmp_envs.estimation.training import latest_checkpoint
+from asmp_envs.checkpoints import latest_checkpoint
 
 ROOT = Path(__file__).resolve().parent.parent
 OUT = ROOT / "benchmarks" / "results" / "asmp" / "recipe"
@@ -46,7 +46,7 @@ FROZEN_POLICY = "learning_rate:0.0"  # PPO's updates move nothing; the estimator
 FEET_CLEARANCE = "reward_scales:{'feet_clearance':-30.0}"  # walk-these-ways' swing-height term
 FORWARD = "command_vx_range:[0.5,1.5]"  # the default is U(−1, 1.5): backwards and standing too
 MU_TO_2 = "friction_range:[0.25,2.0]"  # the default is U(0.25, 3.0), the evaluation grid's range
-# The concurrent estimator with 4x the Adam steps per rollout of hyperparams/ppo.yml (128 against 32).
+# The concurrent estimator with 4x the Adam steps per rollout of zoo/hyperparams/ppo.yml (128 against 32).
 ESTIMATOR_4X = (
     "callback:[{'asmp_envs.estimation.training.EstimatorCallback': "
     "{'updates_per_rollout': 128, 'batch_size': 1024, 'replay_rollouts': 4, 'heldout_every': 8}}]"

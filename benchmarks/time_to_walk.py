@@ -5,7 +5,7 @@
     python benchmarks/time_to_walk.py --env ASMP-Go1-Active-v0 --total-steps 10000000   # walk, then on to 10M
     python benchmarks/time_to_walk.py ... --resume logs/time_to_walk/ppo/ASMP-Go1-Passive-v0_1  # go on, same --out
 
-Trains ``ASMP-Go1-Passive-v0`` (or ``--env``) with ``python -m zoo.train``'s defaults (hyperparams/ppo.yml) and,
+Trains ``ASMP-Go1-Passive-v0`` (or ``--env``) with ``python -m zoo.train``'s defaults (zoo/hyperparams/ppo.yml) and,
 every ``--check-every`` steps, runs 64 held-out robots (held-out world and seeds, μ in
 [0.5, 3.0], command vx = 1.0 m/s, 20 s episodes). "Walks" means a mean forward-speed error
 under 0.2 m/s and no fall. Writes benchmarks/results/time_to_walk.json and time_to_walk.png;

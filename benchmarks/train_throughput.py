@@ -3,7 +3,7 @@
     python benchmarks/train_throughput.py            # 1024 robots batched, 64 in DummyVecEnv
     python benchmarks/train_throughput.py --quick
 
-Both paths train PPO with the committed hyperparameters (hyperparams/ppo.yml: 21 steps per
+Both paths train PPO with the committed hyperparameters (zoo/hyperparams/ppo.yml: 21 steps per
 rollout, 5 epochs, 4 minibatches, 128-128 ELU) on the same task and estimator wrapper, with
 VecNormalize and the estimator's training callback, in this process one after the other. The
 DummyVecEnv path runs the single-env ``gym.make`` id (each robot its own N = 1 batch) under
@@ -38,7 +38,7 @@ ROOT = Path(__file__).resolve().parent.parent
 
 
 def ppo_kwargs(num_envs: int) -> dict:
-    hp = yaml.safe_load((ROOT / "hyperparams" / "ppo.yml").read_text())["default"]
+    hp = yaml.safe_load((ROOT / "zoo" / "hyperparams" / "ppo.yml").read_text())["default"]
     n_steps = hp["n_steps"]
     return dict(
         n_steps=n_steps,
@@ -74,8 +74,8 @@ class Timer(BaseCallback):
 
 
 def estimator_kwargs() -> dict:
-    """The EstimatorCallback settings of hyperparams/ppo.yml."""
-    hp = yaml.safe_load((ROOT / "hyperparams" / "ppo.yml").read_text())["asmp"]
+    """The EstimatorCallback settings of zoo/hyperparams/ppo.yml."""
+    hp = yaml.safe_load((ROOT / "zoo" / "hyperparams" / "ppo.yml").read_text())["asmp"]
     (entry,) = hp["callback"]
     return dict(entry["asmp_envs.estimation.training.EstimatorCallback"])
 

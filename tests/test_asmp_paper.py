@@ -16,11 +16,8 @@ sys.path.insert(0, str(ROOT / "benchmarks"))
 import asmp_paper  # noqa: E402
 import asmp_recipe  # noqa: E402
 
-TINY_KWARGS = ("tile_rows:6", "tile_cols:6")
-TINY_PARAMS = (
-    "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 32, 'eval_num_envs': 4}}]",
-    "n_steps:16", "batch_size:128", "n_epochs:2",
-)  # fmt: skip
+from tests.conftest import TINY_KWARGS, TINY_PARAMS  # noqa: E402
+
 TINY_EVAL = ("--frictions", "0.5", "2.0", "--roughness", "0", "--robots", "4", "--seconds", "2", "--no-tiled",
              "--refit-max-epochs", "2")  # fmt: skip
 
@@ -62,12 +59,13 @@ def test_the_plan_branches_every_variant_from_its_seeds_base():
 def tiny(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("paper")
     runs = asmp_paper.plan(seeds=(0,), base_steps=1024, branch_steps=512, check_every=1024, logs=tmp / "logs",
-                           out=tmp / "out", env_kwargs=TINY_KWARGS, params=TINY_PARAMS)  # fmt: skip
+                           out=tmp / "out", env_kwargs=tuple(TINY_KWARGS), params=tuple(TINY_PARAMS))  # fmt: skip
     asmp_paper.run(runs, eval_args=TINY_EVAL)
     shutil.rmtree(tmp / "logs")  # log folders may not outlive a session: all below uses the kept runs
     return tmp, runs
 
 
+@pytest.mark.slow
 def test_every_finished_run_is_kept_with_what_loading_needs(tiny):
     from asmp_envs.agents import load_agent
 
@@ -87,6 +85,7 @@ def test_every_finished_run_is_kept_with_what_loading_needs(tiny):
             assert "_last_obs" not in json.loads(z.read("data")) and "policy.pth" in z.namelist()
 
 
+@pytest.mark.slow
 def test_tiny_queue_trains_evaluates_and_draws_both_figures(tiny, monkeypatch):
     tmp, runs = tiny
 
@@ -113,6 +112,7 @@ def test_tiny_queue_trains_evaluates_and_draws_both_figures(tiny, monkeypatch):
     assert (tmp / "out" / "figure5.png").stat().st_size > 10_000
 
 
+@pytest.mark.slow
 def test_agents_are_packaged_loadable_with_evaluation_and_video(tiny):
     from asmp_envs.agents import load_agent
 

@@ -1,16 +1,16 @@
 """zoo.benchmark at a tiny size: runs, the resumed benchmark, the table; the bootstrap interval."""
 
 import json
-import os
 import subprocess
 import sys
 
 import numpy as np
+import pytest
 
-from tests.test_zoo import ROOT
+from tests.conftest import subprocess_env, tiny_hook
 from zoo.benchmark import bootstrap_interval
 
-HOOK = "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 32, 'eval_num_envs': 4}}]"
+HOOK = tiny_hook()
 
 
 def test_bootstrap_interval_brackets_the_mean():
@@ -21,7 +21,7 @@ def test_bootstrap_interval_brackets_the_mean():
 
 
 def _bench(tmp_path, algos, *flags):
-    env = {**os.environ, "MUJOCO_GL": "egl", "PYTHONPATH": str(ROOT)}
+    env = subprocess_env()
     cmd = [sys.executable, "-m", "zoo.benchmark", *flags, "--algos", *algos, "--seeds", "0", "--env", "Go1Friction-v0",
            "--minutes", "0.15", "--check-minutes", "0.08", "--check-robots", "4", "--check-seconds", "0.5",
            "--out", str(tmp_path / "out"), "--log-folder", str(tmp_path / "logs"), "--",
@@ -32,6 +32,7 @@ def _bench(tmp_path, algos, *flags):
     return proc
 
 
+@pytest.mark.slow
 def test_tiny_benchmark_writes_runs_table_and_figure_and_resumes(tmp_path):
     _bench(tmp_path, ["ppo", "a2c"])
     out = tmp_path / "out"

@@ -44,12 +44,11 @@ def test_shipped_agent_exports_and_runs_in_onnxruntime(tmp_path):
     _compare(SHIPPED, tmp_path / "onnx")
 
 
+@pytest.mark.slow
 def test_privileged_critic_agent_exports_the_actor_alone(tmp_path):
-    from tests.test_zoo import TINY, run
+    from tests.conftest import TINY, run, tiny_hook
 
-    hook = (
-        "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 32, 'eval_num_envs': 4, 'privileged_critic': True}}]"
-    )
+    hook = tiny_hook(privileged_critic=True)
     tiny = [a if not a.startswith("vec_env_wrapper") else hook for a in TINY]
     run(["--algo", "ppo", "--env", "ASMP-Go1-Active-v0", "-n", "1024", "-f", "logs", "--eval-freq", "-1", *tiny],
         tmp_path)  # fmt: skip

@@ -1,7 +1,6 @@
 """Sweeps on a local Ray instance, and rl-zoo3's Optuna search shared through an SQLite study."""
 
 import csv
-import os
 import subprocess
 import sys
 from pathlib import Path
@@ -9,7 +8,7 @@ from pathlib import Path
 import numpy as np
 import pytest
 
-from tests.test_zoo import ROOT, TINY
+from tests.conftest import TINY, subprocess_env, tiny_hook
 from zoo.sweep import parse_grid, train_command, trial_configs, trial_key
 
 pytest.importorskip("ray")
@@ -30,13 +29,14 @@ def test_grid_parsing_and_commands(tmp_path):
 
 
 def _sweep(tmp_path: Path, seeds: str) -> subprocess.CompletedProcess:
-    env = {**os.environ, "MUJOCO_GL": "egl", "PYTHONPATH": str(ROOT), "RAY_USAGE_STATS_ENABLED": "0"}
+    env = {**subprocess_env(), "RAY_USAGE_STATS_ENABLED": "0"}
     cmd = [sys.executable, "-m", "zoo.sweep", "--name", "tiny", "--out", str(tmp_path / "sweeps"), "--grid",
            f"seed={seeds}", "-n", "512", "--save-freq", "256", "--", "--env", "ASMP-Go1-Passive-v0", *TINY,
            "--env-kwargs", "episode_length_s:0.2"]  # fmt: skip
     return subprocess.run(cmd, cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300)
 
 
+@pytest.mark.slow
 def test_tiny_sweep_on_local_ray_writes_one_row_per_trial_and_resumes(tmp_path):
     proc = _sweep(tmp_path, "0,1")
     assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
@@ -57,12 +57,13 @@ def test_tiny_sweep_on_local_ray_writes_one_row_per_trial_and_resumes(tmp_path):
     assert proc.returncode != 0 and "different sweep" in proc.stderr
 
 
+@pytest.mark.slow
 def test_two_optuna_workers_share_one_sqlite_study(tmp_path):
     import optuna
 
-    env = {**os.environ, "MUJOCO_GL": "egl", "PYTHONPATH": str(ROOT)}
+    env = subprocess_env()
     storage = f"sqlite:///{tmp_path / 'study.db'}"
-    hook = "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 32, 'eval_num_envs': 2}}]"
+    hook = tiny_hook(eval_num_envs=2)
     cmd = [sys.executable, "-m", "zoo.train", "--algo", "ppo", "--env", "ASMP-Go1-Passive-v0", "-n", "1024",
            "--env-kwargs", "tile_rows:6", "tile_cols:6", "episode_length_s:0.5", "-params", hook, "-optimize",
            "--n-trials", "1", "--n-jobs", "1", "--storage", storage, "--study-name", "shared", "--n-evaluations", "1",
@@ -83,6 +84,7 @@ def test_two_optuna_workers_share_one_sqlite_study(tmp_path):
     assert {t.params["n_steps"] for t in trials} <= {16, 21, 32, 48}  # the batched env's search space
 
 
+@pytest.mark.slow
 def test_an_interrupted_trial_resumes_from_its_newest_checkpoint(tmp_path):
     import zipfile
 

@@ -11,28 +11,13 @@ import pytest
 import torch
 
 from asmp_envs.registration import ASMP_VARIANTS
-
-ROOT = Path(__file__).resolve().parent.parent
-TINY = [
-    "--env-kwargs", "tile_rows:6", "tile_cols:6",
-    "-params", "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 32, 'eval_num_envs': 4}}]",
-    "n_steps:16", "batch_size:128", "n_epochs:2",
-]  # fmt: skip
-
-
-def run(args: list[str], cwd: Path, module: str | None = "zoo.train") -> subprocess.CompletedProcess:
-    """``python -m module args`` (or ``python args`` for module None) in a fresh process."""
-    env = {**os.environ, "MUJOCO_GL": "egl", "PYTHONPATH": str(ROOT)}
-    cmd = [sys.executable, *(["-m", module] if module else []), *args]
-    proc = subprocess.run(cmd, cwd=cwd, env=env, capture_output=True, text=True, timeout=600)
-    assert proc.returncode == 0, proc.stdout[-3000:] + proc.stderr[-3000:]
-    return proc
+from tests.conftest import ROOT, TINY, run, subprocess_env, tiny_hook
 
 
 def run_refused(args: list[str], cwd: Path) -> str:
     """``python -m zoo.train args`` that must exit non-zero; its output."""
-    env = {**os.environ, "MUJOCO_GL": "egl", "PYTHONPATH": str(ROOT)}
-    proc = subprocess.run([sys.executable, "-m", "zoo.train", *args], cwd=cwd, env=env, capture_output=True, text=True)
+    proc = subprocess.run([sys.executable, "-m", "zoo.train", *args], cwd=cwd, env=subprocess_env(),
+                          capture_output=True, text=True)  # fmt: skip
     assert proc.returncode != 0, proc.stdout[-3000:]
     return proc.stdout + proc.stderr
 
@@ -49,6 +34,7 @@ def active_run(tmp_path_factory):
     return train(tmp, "ASMP-Go1-Active-v0", steps=4096, extra=["--save-freq", "1024", "--seed", "3"])
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("env_id", [e for e in ASMP_VARIANTS if e != "ASMP-Go1-Active-v0"])
 def test_each_variant_trains_through_the_cli(tmp_path, env_id):
     run_dir = train(tmp_path, env_id)
@@ -56,6 +42,7 @@ def test_each_variant_trains_through_the_cli(tmp_path, env_id):
         assert (run_dir / name).is_file(), name
 
 
+@pytest.mark.slow
 def test_active_run_folder(active_run):
     env_id = "ASMP-Go1-Active-v0"
     # nothing stray in the folder the training ran in (estimator.pt, MUJOCO_LOG.TXT): only -f's folder
@@ -83,6 +70,7 @@ np.savez(sys.argv[2], actions=predict(agent, obs), estimates=agent.estimator.pre
 """
 
 
+@pytest.mark.slow
 def test_reload_in_a_fresh_process_gives_the_same_actions_and_estimates(active_run, tmp_path):
     outs = []
     for i in range(2):
@@ -101,6 +89,7 @@ def test_reload_in_a_fresh_process_gives_the_same_actions_and_estimates(active_r
     np.testing.assert_allclose(agent.estimator.predict(hist), outs[0]["estimates"], rtol=0, atol=1e-6)
 
 
+@pytest.mark.slow
 def test_continue_training_restores_steps_estimator_and_optimizer(active_run, tmp_path):
     from stable_baselines3 import PPO
 
@@ -125,10 +114,11 @@ def test_continue_training_restores_steps_estimator_and_optimizer(active_run, tm
     assert float(adam_new) > float(adam_old)
 
 
+@pytest.mark.slow
 def test_resume_skips_a_checkpoint_left_half_written_by_a_kill(active_run, tmp_path):
     import shutil
 
-    from asmp_envs.estimation.training import latest_checkpoint
+    from asmp_envs.checkpoints import latest_checkpoint
 
     run_dir = tmp_path / "ASMP-Go1-Active-v0_1"
     shutil.copytree(active_run, run_dir)
@@ -144,6 +134,7 @@ def test_resume_skips_a_checkpoint_left_half_written_by_a_kill(active_run, tmp_p
     assert latest_checkpoint(run_dir) == good
 
 
+@pytest.mark.slow
 def test_resume_flag_continues_from_the_last_checkpoint(active_run, tmp_path):
     proc = run(
         ["--resume", str(active_run), "-n", "512", "-f", str(tmp_path / "logs"), "--eval-freq", "-1", *TINY], tmp_path
@@ -151,6 +142,7 @@ def test_resume_flag_continues_from_the_last_checkpoint(active_run, tmp_path):
     assert "Resuming from" in proc.stdout
 
 
+@pytest.mark.slow
 def test_continuing_another_variants_run_is_refused_without_the_warm_start_flag(active_run, tmp_path):
     ckpt = sorted(active_run.glob("rl_model_*_steps.zip"))[-1]
     base = ["--algo", "ppo", "--env", "ASMP-Go1-Passive-v0", "-n", "512", "-f", "logs", "--eval-freq", "-1", *TINY]
@@ -161,6 +153,7 @@ def test_continuing_another_variants_run_is_refused_without_the_warm_start_flag(
     assert not (tmp_path / "logs").exists() or not any((tmp_path / "logs").rglob("*.zip"))
 
 
+@pytest.mark.slow
 def test_warm_start_takes_policy_normalisation_and_estimator_of_another_variant(active_run, tmp_path):
     import pickle
 
@@ -192,8 +185,9 @@ def test_warm_start_takes_policy_normalisation_and_estimator_of_another_variant(
     assert "--warm-start" in out and "ASMP-Go1-Active-v0" in out
 
 
+@pytest.mark.slow
 def test_rl_zoo3_train_runs_our_id_with_the_estimator(tmp_path):
-    conf = str(ROOT / "hyperparams" / "ppo.yml")
+    conf = str(ROOT / "zoo" / "hyperparams" / "ppo.yml")
     args = ["--algo", "ppo", "--env", "ASMP-Go1-Active-v0", "--gym-packages", "asmp_envs", "-conf", conf,
             "-n", "1024", "-f", "logs", "--eval-freq", "-1", *TINY]  # fmt: skip
     run(args, tmp_path, module="rl_zoo3.train")
@@ -202,6 +196,7 @@ def test_rl_zoo3_train_runs_our_id_with_the_estimator(tmp_path):
     assert (run_dir / "ASMP-Go1-Active-v0" / "vecnormalize.pkl").is_file()
 
 
+@pytest.mark.slow
 def test_evaluate_and_enjoy(active_run, tmp_path):
     run(
         [str(active_run), "--num-envs", "4", "--seconds", "1", "--commands", "1.0", "--out", str(tmp_path)],
@@ -221,13 +216,12 @@ def test_evaluate_and_enjoy(active_run, tmp_path):
     assert video.stat().st_size > 1000
 
 
+@pytest.mark.slow
 def test_privileged_critic_is_one_yaml_switch_and_the_agent_runs_on_policy_observations(tmp_path):
     from asmp_envs.agents import load_agent, predict
     from asmp_envs.policies import AsymmetricActorCriticPolicy
 
-    hook = (
-        "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 32, 'eval_num_envs': 4, 'privileged_critic': True}}]"
-    )
+    hook = tiny_hook(privileged_critic=True)
     tiny = [a if not a.startswith("vec_env_wrapper") else hook for a in TINY]
     run(["--algo", "ppo", "--env", "ASMP-Go1-Passive-v0", "-n", "2048", "-f", "logs", "--eval-freq", "-1",
          "--save-freq", "1024", *tiny], tmp_path)  # fmt: skip
@@ -251,6 +245,7 @@ def test_privileged_critic_is_one_yaml_switch_and_the_agent_runs_on_policy_obser
         tmp_path, module="zoo.evaluate")  # fmt: skip
 
 
+@pytest.mark.slow
 def test_evaluate_estimation_cli_writes_results_ratios_and_figures(active_run, tmp_path):
     out = tmp_path / "est"
     args = [str(active_run), str(active_run), "--labels", "a", "b", "--reference", "a", "--frictions", "0.5", "2",
@@ -278,10 +273,9 @@ def test_evaluate_estimation_cli_writes_results_ratios_and_figures(active_run, t
 
 
 def test_unknown_env_id_suggests_the_closest(tmp_path):
-    env = {**os.environ, "PYTHONPATH": str(ROOT)}
     proc = subprocess.run(
         [sys.executable, "-m", "zoo.train", "--env", "ASMP-Go1-Activ-v0", "-n", "10"],
-        cwd=tmp_path, env=env, capture_output=True, text=True, timeout=300,
+        cwd=tmp_path, env=subprocess_env(), capture_output=True, text=True, timeout=300,
     )  # fmt: skip
     assert proc.returncode != 0
     assert "ASMP-Go1-Active-v0" in proc.stdout + proc.stderr
@@ -294,7 +288,7 @@ def test_train_defaults_and_explicit_flags_win():
     assert argv[argv.index("--env") + 1] == DEFAULT_ENV == "ASMP-Go1-Active-v0"
     assert argv[argv.index("--algo") + 1] == "ppo"
     assert argv[argv.index("--gym-packages") + 1] == "asmp_envs"
-    assert argv[argv.index("-conf") + 1].endswith("hyperparams/ppo.yml") and "-P" in argv
+    assert argv[argv.index("-conf") + 1].endswith("zoo/hyperparams/ppo.yml") and "-P" in argv
     assert argv[argv.index("--eval-freq") + 1] == "2000000" and argv[argv.index("--save-freq") + 1] == "1000000"
     argv = build_argv(["--eval-freq", "-1", "--save-freq=5"])
     assert argv.count("--eval-freq") == 1 and argv[argv.index("--eval-freq") + 1] == "-1"
@@ -309,27 +303,28 @@ def test_train_defaults_and_explicit_flags_win():
 def test_train_records_the_config_relative_to_the_checkout(tmp_path, monkeypatch):
     from zoo.train import build_argv
 
-    monkeypatch.chdir(ROOT)  # args.yml then names hyperparams/ppo.yml, valid in any clone
+    monkeypatch.chdir(ROOT)  # args.yml then names zoo/hyperparams/ppo.yml, valid in any clone
     argv = build_argv([])
-    assert argv[argv.index("-conf") + 1] == str(Path("hyperparams") / "ppo.yml")
+    assert argv[argv.index("-conf") + 1] == str(Path("zoo") / "hyperparams" / "ppo.yml")
     monkeypatch.chdir(tmp_path)  # trained from elsewhere: the absolute path, which still opens
     argv = build_argv([])
     conf = Path(argv[argv.index("-conf") + 1])
     assert conf.is_absolute() and conf.is_file()
 
 
-ALGO_TINY = {  # what makes each config tiny; the rest is hyperparams/<algo>.yml as committed
+ALGO_TINY = {  # what makes each config tiny; the rest is zoo/hyperparams/<algo>.yml as committed
     "a2c": ["n_steps:8"],
     "ppo_lstm": ["n_steps:8", "batch_size:64", "n_epochs:1"],
     **{a: ["learning_starts:64", "batch_size:64", "gradient_steps:1"] for a in ("sac", "td3", "tqc", "crossq")},
 }
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("algo", list(ALGO_TINY))
 def test_other_algorithms_train_on_the_batched_env_and_load(algo, tmp_path):
     from asmp_envs.agents import Actor, load_agent
 
-    hook = "vec_env_wrapper:[{'zoo.hooks.batched_env': {'num_envs': 16, 'eval_num_envs': 4}}]"
+    hook = tiny_hook(num_envs=16)
     run(["--algo", algo, "--env", "ASMP-Go1-Active-v0", "-n", "512", "-f", "logs", "--eval-freq", "-1",
          "--env-kwargs", "tile_rows:6", "tile_cols:6", "-params", hook, *ALGO_TINY[algo]], tmp_path)  # fmt: skip
     run_dir = next((tmp_path / "logs" / algo).glob("ASMP-Go1-Active-v0_*"))
@@ -343,6 +338,7 @@ def test_other_algorithms_train_on_the_batched_env_and_load(algo, tmp_path):
     env.close()
 
 
+@pytest.mark.slow
 def test_walk_checks_write_training_curves_and_carry_them_over_a_resume(tmp_path):
     checks = ["--walk-checks", "1024", "--save-freq", "1024"]
     run_dir = train(tmp_path, "ASMP-Go1-Passive-v0", steps=2048, extra=checks)
@@ -358,6 +354,7 @@ def test_walk_checks_write_training_curves_and_carry_them_over_a_resume(tmp_path
     assert "--walk-checks" in run_refused(["--env", "ASMP-Go1-Passive-v0", "--walk-checks", "1e6"], tmp_path)
 
 
+@pytest.mark.slow
 def test_estimator_history_benchmark_writes_every_length_and_keeps_what_it_has(active_run, tmp_path):
     args = [str(ROOT / "benchmarks" / "estimator_history.py"), str(active_run), "--labels", "tiny", "--lengths", "1",
             "10", "--frictions", "0.5", "2", "--roughness", "0", "--robots", "4", "--seconds", "1.2",

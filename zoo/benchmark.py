@@ -6,7 +6,7 @@
     python -m zoo.benchmark --algos ppo sac --summary-only        # the table from the kept runs, training nothing
 
 Each run is ``python -m zoo.train --algo ALGO --env ENV --seed SEED`` with the algorithm's
-``hyperparams/<algo>.yml``, stopped after ``--minutes`` of training (checks excluded), one run at
+``zoo/hyperparams/<algo>.yml``, stopped after ``--minutes`` of training (checks excluded), one run at
 a time. Every ``--check-minutes`` of training (and at the end) ``zoo.walk_check`` runs 64 held-out
 robots at vx = 1 m/s on μ in [0.5, 3.0] for 20 s: the speed error, the falls and the time to walk
 (the first check with a speed error under 0.2 m/s and no fall) come from there; env steps per

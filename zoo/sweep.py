@@ -79,7 +79,7 @@ def trial_key(config: dict[str, str]) -> str:
 
 def train_command(config: dict[str, Any], log_folder: Path) -> list[str]:
     """zoo.train's arguments for one trial (a fresh run, or the resume of its newest checkpoint)."""
-    from asmp_envs.estimation.training import latest_checkpoint
+    from asmp_envs.checkpoints import latest_checkpoint
 
     algo = config.get("algo", "ppo")
     cmd = ["-m", "zoo.train", "--algo", algo, "-f", str(log_folder), "-n", str(config["_steps"])]

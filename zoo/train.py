@@ -1,6 +1,6 @@
 """Train an agent: rl-zoo3's ``train`` CLI with this project's defaults.
 
-    python -m zoo.train --algo ppo                          # ASMP-Go1-Active-v0, hyperparams/ppo.yml
+    python -m zoo.train --algo ppo                          # ASMP-Go1-Active-v0, zoo/hyperparams/ppo.yml
     python -m zoo.train --algo ppo --env ASMP-Go1-Passive-v0 -n 2000000 --seed 1 -tb runs/
     python -m zoo.train --algo ppo --env ASMP-Go1-Active-v0 -i logs/ppo/ASMP-Go1-Active-v0_1/rl_model_1000000_steps.zip
     python -m zoo.train --resume logs/ppo/ASMP-Go1-Active-v0_1    # continue from the last checkpoint
@@ -29,19 +29,30 @@ error, falls, estimate error) into ``<run>/walk_checks.json``, carried over by `
 from __future__ import annotations
 
 import sys
+from importlib import resources
 from pathlib import Path
 
 import gymnasium as gym
 import rl_zoo3.train
 
 import asmp_envs  # noqa: F401  (registers the ids)
-from asmp_envs.estimation.training import latest_checkpoint
+from asmp_envs.checkpoints import latest_checkpoint
 from zoo.exp_manager import STAGES, ASMPExperimentManager
 
 DEFAULT_ENV = "ASMP-Go1-Active-v0"
 DEFAULT_EVAL_FREQ = 2_000_000  # env steps (all robots)
 DEFAULT_SAVE_FREQ = 1_000_000
-HYPERPARAMS = Path(__file__).resolve().parent.parent / "hyperparams"
+
+
+def hyperparams_file(algo: str) -> Path:
+    """The packaged ``zoo/hyperparams/<algo>.yml`` (inside the installed package, so that
+    ``python -m zoo.train`` works from any folder)."""
+    folder = resources.files("zoo") / "hyperparams"
+    conf = folder / f"{algo}.yml"
+    if not conf.is_file():
+        known = sorted(p.name.removesuffix(".yml") for p in folder.iterdir() if p.name.endswith(".yml"))
+        raise SystemExit(f"no hyperparameters for --algo {algo}: {conf} does not exist (known: {', '.join(known)})")
+    return Path(str(conf))  # a regular file on disk: setuptools installs the package unzipped
 
 
 def _has(argv: list[str], *flags: str) -> bool:
@@ -125,9 +136,7 @@ def build_argv(argv: list[str]) -> list[str]:
     if not _has(argv, "--gym-packages"):
         argv += ["--gym-packages", "asmp_envs"]
     if not _has(argv, "-conf", "--conf-file"):
-        conf = HYPERPARAMS / f"{algo}.yml"
-        if not conf.is_file():
-            raise SystemExit(f"no hyperparameters for --algo {algo}: {conf} does not exist")
+        conf = hyperparams_file(algo)
         if conf.is_relative_to(Path.cwd()):  # recorded in args.yml: keep it valid in another checkout
             conf = conf.relative_to(Path.cwd())
         argv += ["-conf", str(conf)]

@@ -17,6 +17,7 @@ import numpy as np
 import torch
 from torch import nn
 
+from asmp_envs.checkpoints import safe_torch_load
 from asmp_envs.tasks.locomotion import OBS_DIM, OBS_LAYOUT
 
 ESTIMATE_NAMES = ("friction", "roughness", "lin_vel_x", "lin_vel_y", "lin_vel_z")
@@ -110,7 +111,7 @@ def load_checkpoint(path: str | Path) -> dict[str, Any]:
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"no estimator checkpoint at {path}")
-    return torch.load(path, map_location="cpu", weights_only=False)
+    return safe_torch_load(path)
 
 
 def check_compatible(metadata: dict[str, Any], expected: dict[str, Any], path: str | Path = "") -> None:

@@ -400,7 +400,8 @@ def refit(
         "epochs": len(curve),
         "best_epoch": int(np.argmin(curve)) + 1,
         "validation_curve": curve,
-        "schedule": f"Adam, lr {learning_rate:g} cosine-annealed to 0 over {max_epochs} epochs, grad norm {max_grad_norm:g}",
+        "schedule": f"Adam, lr {learning_rate:g} cosine-annealed to 0 over {max_epochs} epochs, "
+        f"grad norm {max_grad_norm:g}",
         "samples": {k: len(v) for k, v in data.items()},
         "hidden_sizes": list(hidden_sizes),
         "history_length": history_length,

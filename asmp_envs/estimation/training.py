@@ -10,11 +10,8 @@ enter the policy's observation as numbers (θ' and θ of the paper are separate)
 
 from __future__ import annotations
 
-import glob
 import os
-import re
 import warnings
-import zipfile
 from pathlib import Path
 from typing import Any
 
@@ -23,6 +20,7 @@ import torch
 from stable_baselines3.common.callbacks import BaseCallback
 from stable_baselines3.common.vec_env import VecEnv, VecEnvWrapper
 
+from asmp_envs.checkpoints import ESTIMATOR_FILE, estimator_checkpoint_for
 from asmp_envs.estimation.estimator import (
     ESTIMATE_NAMES,
     OUTPUT_NAMES,
@@ -32,8 +30,6 @@ from asmp_envs.estimation.estimator import (
     save_checkpoint,
 )
 from asmp_envs.estimation.wrappers import EstimatorVecEnv
-
-ESTIMATOR_FILE = "estimator.pt"
 
 
 def regression_metrics(pred: torch.Tensor, target: torch.Tensor) -> dict[str, float]:
@@ -244,15 +240,6 @@ def run_folder(env: VecEnv) -> str | None:
         env = env.venv
 
 
-def estimator_checkpoint_for(agent_path: str | Path) -> Path:
-    """The estimator file that belongs to a model zip (final or ``rl_model_<N>_steps``)."""
-    agent_path = Path(agent_path)
-    m = re.match(r"rl_model_(\d+)_steps\.zip$", agent_path.name)
-    if m:
-        return agent_path.parent / f"estimator_{m.group(1)}_steps.pt"
-    return agent_path.parent / ESTIMATOR_FILE
-
-
 class EstimatorCallback(BaseCallback):
     """Trains the estimator at each rollout end; logs; saves ``estimator.pt`` in the run folder.
 
@@ -345,41 +332,3 @@ class EstimatorCallback(BaseCallback):
             self.trainer.optimizer,
             self.trainer.state(),
         )
-
-
-def checkpoint_complete(zip_path: str | Path) -> bool:
-    """Whether a checkpoint can be resumed from: a readable model zip, its normalisation
-    statistics and, in a run that trains an estimator, its estimator (a run killed while it
-    wrote them has only some)."""
-    zip_path = Path(zip_path)
-    m = re.match(r"rl_model_(\d+)_steps\.zip$", zip_path.name)
-    if m is None or not zipfile.is_zipfile(zip_path):
-        return False
-    try:
-        with zipfile.ZipFile(zip_path) as z:
-            if z.testzip() is not None:
-                return False
-    except (zipfile.BadZipFile, OSError):
-        return False
-    steps = m.group(1)
-    run_dir = zip_path.parent
-    if any(run_dir.glob("rl_model_vecnormalize_*_steps.pkl")):
-        if not (run_dir / f"rl_model_vecnormalize_{steps}_steps.pkl").is_file():
-            return False
-    if any(run_dir.glob("estimator_*_steps.pt")):
-        est = run_dir / f"estimator_{steps}_steps.pt"
-        try:
-            load_checkpoint(est)
-        except Exception:  # missing or half-written
-            return False
-    return True
-
-
-def latest_checkpoint(run_dir: str | Path) -> Path | None:
-    """The newest complete ``rl_model_<N>_steps.zip`` of a run folder (see
-    ``checkpoint_complete``), or None."""
-    zips = glob.glob(os.path.join(run_dir, "rl_model_*_steps.zip"))
-    for path in sorted(zips, key=lambda p: int(re.search(r"_(\d+)_steps", p).group(1)), reverse=True):
-        if checkpoint_complete(path):
-            return Path(path)
-    return None

@@ -18,6 +18,7 @@ import torch
 from torch import nn
 from torch.nn import functional as F
 
+from asmp_envs.checkpoints import safe_torch_load
 from asmp_envs.vision.bins import FRICTION_BIN_CENTERS, FRICTION_BIN_EDGES
 
 NUM_BINS = len(FRICTION_BIN_CENTERS)
@@ -71,7 +72,7 @@ def load_backbone(path: str | Path) -> nn.Module:
     try:
         module = torch.jit.load(str(path), map_location="cpu")
     except RuntimeError:
-        state = torch.load(path, map_location="cpu", weights_only=True)
+        state = safe_torch_load(path)
         if not isinstance(state, dict):
             raise ValueError(f"{path} is neither TorchScript nor a state dict") from None
         module = ConvBackbone()
@@ -190,7 +191,7 @@ def load_model(path: str | Path) -> FrictionModel:
     path = Path(path)
     if not path.is_file():
         raise FileNotFoundError(f"no friction model {path}")
-    saved = torch.load(path, map_location="cpu", weights_only=False)
+    saved = safe_torch_load(path)
     name = saved["backbone"]
     if name == "conv":
         backbone = ConvBackbone(saved["seed"])

@@ -1,0 +1,1 @@
+"""The locomotion task, batch-first (``locomotion``), and its typed configuration (``config``)."""
