@@ -33,7 +33,7 @@ def register_base_envs() -> None:
             env_id,
             kwargs,
             entry_point="asmp_envs.envs.go1_env:Go1Env",
-            vector_entry_point="asmp_envs.envs.vector:Go1VectorEnv",
+            vector_entry_point="asmp_envs.envs.vector:make_go1_vec_env",
         )
 
 

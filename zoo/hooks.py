@@ -25,12 +25,15 @@ EVAL_SEED_OFFSET = 1_000_000  # evaluation robots never share a seed with traini
 # the training env must score the estimator that training updates, not a copy.
 _SHARED_ESTIMATORS: dict[str, Estimator] = {}
 # Set by the experiment manager while rl-zoo3 builds an env: True for an evaluation env. Without
-# it (rl-zoo3's own train script) an env without a monitor file is taken for the evaluation env,
-# which is wrong for -optimize's training envs (they are built without one).
+# it (rl-zoo3's own scripts) an env with a monitor file is a training env, and one without is
+# sized as the script asked (its --n-envs): rl_zoo3.enjoy and record_video step one robot
+# per env they asked for, as they expect.
 creating_eval_env: bool | None = None
 
 
-def _monitor_path(venv: DummyVecEnv) -> str | None:
+def _monitor_path(venv: VecEnv) -> str | None:
+    if not isinstance(venv, DummyVecEnv):
+        return None
     writer = getattr(venv.envs[0], "results_writer", None)
     if writer is None:
         return None
@@ -45,22 +48,23 @@ def batched_env(
     task_kwargs: dict[str, Any] | None = None,
     privileged_critic: bool = False,
 ) -> VecEnv:
-    """Build the batched env for ``venv``'s env id and kwargs (``venv`` is closed).
+    """Build the batched env for ``venv``'s env id and kwargs (``venv``, rl-zoo3's
+    ``DummyVecEnv`` or ``SubprocVecEnv`` of the id, is closed).
 
     ``task_kwargs`` are training-time task settings from the YAML (for example lighter action
     penalties); ``--env-kwargs`` on the command line still win over them. ``privileged_critic``
     appends the privileged state to the observation for the value network (the experiment
     manager then trains ``asmp_envs.policies.AsymmetricActorCriticPolicy``).
     """
-    if not isinstance(venv, DummyVecEnv):
-        raise TypeError("zoo.hooks.batched_env expects rl-zoo3's DummyVecEnv (--vec-env dummy)")
-    spec = venv.envs[0].unwrapped.spec
+    spec = venv.get_attr("spec", indices=0)[0]
+    if spec is None or spec.id not in gym.registry:
+        raise TypeError("zoo.hooks.batched_env needs the registered env rl-zoo3 built (an asmp_envs id)")
     registered = dict(gym.spec(spec.id).kwargs)
     given = {k: v for k, v in spec.kwargs.items() if k not in registered or registered[k] != v}
     kwargs = {**registered, **(task_kwargs or {}), **given}
     if privileged_critic:
         kwargs["privileged_critic"] = True
-    kwargs.pop("render_mode", None)
+    render_mode = kwargs.pop("render_mode", None)
     est_kwargs, task_kwargs = split_kwargs(kwargs)
     estimator_path = kwargs.get("estimator_path")
     monitor = _monitor_path(venv)
@@ -68,9 +72,15 @@ def batched_env(
     seeds = getattr(venv, "_seeds", [None])
     base_seed = seeds[0] if seeds and seeds[0] is not None else None
     seed = base_seed + EVAL_SEED_OFFSET if is_eval and base_seed is not None else base_seed
+    if creating_eval_env is True:
+        n = eval_num_envs
+    elif monitor is not None or creating_eval_env is False:
+        n = num_envs
+    else:  # rl-zoo3's enjoy, record_video or evaluation outside this zoo: the robots it asked for
+        n = venv.num_envs
     venv.close()
-    n = eval_num_envs if is_eval else num_envs
-    env: VecEnv = Go1SB3VecEnv(num_envs=n, seed=seed, info_keys=() if is_eval else info_keys, **task_kwargs)
+    env: VecEnv = Go1SB3VecEnv(num_envs=n, seed=seed, info_keys=() if is_eval else info_keys,
+                               render_mode=render_mode, **task_kwargs)  # fmt: skip
     if est_kwargs:
         cfg = EstimationConfig.from_kwargs(est_kwargs)
         key = f"{spec.id}:{sorted(kwargs.items())}"

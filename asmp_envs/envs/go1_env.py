@@ -9,7 +9,7 @@ import mujoco
 import numpy as np
 from gymnasium import spaces
 
-from asmp_envs.envs.rendering import SceneRenderer
+from asmp_envs.envs.rendering import RENDER_MODES, SceneRenderer, check_render_mode
 from asmp_envs.tasks.config import TaskConfig
 from asmp_envs.tasks.locomotion import OBS_DIM, Go1TerrainTask
 
@@ -194,6 +194,8 @@ class Go1Env(gym.Env):
     | nthread | 2 | threads of mujoco.batch |
 
     ``render_mode="rgb_array"`` renders headless (EGL) from the ``"track"`` camera;
+    ``render_mode="human"`` opens MuJoCo's interactive viewer (it needs a display) and draws
+    every step, as Gymnasium's MuJoCo envs do;
     ``render_camera`` picks ``"track"``, ``"overhead"`` or ``"robot_camera"``.
 
     ## Version History
@@ -201,7 +203,7 @@ class Go1Env(gym.Env):
     * v0: initial release.
     """
 
-    metadata = {"render_modes": ["rgb_array"], "render_fps": 50}
+    metadata = {"render_modes": RENDER_MODES, "render_fps": 50}
 
     def __init__(
         self,
@@ -210,8 +212,7 @@ class Go1Env(gym.Env):
         render_size: tuple[int, int] = (480, 640),
         **kwargs: Any,
     ) -> None:
-        if render_mode is not None and render_mode not in self.metadata["render_modes"]:
-            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None")
+        check_render_mode(render_mode)
         self.config = TaskConfig.from_kwargs(**kwargs)
         self.task = Go1TerrainTask(1, self.config)
         self.observation_space = observation_space()
@@ -236,6 +237,8 @@ class Go1Env(gym.Env):
         super().reset(seed=seed)
         self.task.seed([0], [self.np_random])
         self.task.reset(None, options)
+        if self.render_mode == "human":
+            self.render()
         return self.task.obs[0].copy(), first_of_batch(self.task.reset_info())
 
     def step(self, action):
@@ -243,11 +246,15 @@ class Go1Env(gym.Env):
         if action.shape != (12,):
             raise ValueError(f"action must have shape (12,), got {action.shape}")
         obs, reward, terminated, truncated, info = self.task.step(action[None], autoreset=False)
+        if self.render_mode == "human":
+            self.render()
         return obs[0], float(reward[0]), bool(terminated[0]), bool(truncated[0]), first_of_batch(info)
 
     def render(self):
         if self.render_mode == "rgb_array":
             return self._renderer.render(0)
+        if self.render_mode == "human":
+            self._renderer.show(0)
         return None
 
     def close(self) -> None:

@@ -1,8 +1,11 @@
 """N > 1 views of the batched task: a Gymnasium ``VectorEnv`` and an SB3 ``VecEnv``.
 
-Both autoreset in the same step (the ended episode's last observation is in
-``info['final_obs']`` / ``terminal_observation``), because that is what SB3 needs and what the
-batched task does natively.
+The batched task autoresets in the same step (the ended episode's last observation is in
+``info['final_obs']`` / ``terminal_observation``): that is what SB3 needs. ``gym.make_vec`` takes
+Gymnasium's ``autoreset_mode`` (``NEXT_STEP``, Gymnasium's default and ours, ``SAME_STEP`` or
+``DISABLED``; see https://farama.org/Vector-Autoreset-Mode), and ``AutoresetModeAdapter`` turns the
+same-step core into the other two, so that the physics, the rewards and the estimator have one
+implementation whatever the mode.
 """
 
 from __future__ import annotations
@@ -13,7 +16,7 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 from gymnasium.utils import seeding
-from gymnasium.vector import AutoresetMode, VectorEnv
+from gymnasium.vector import AutoresetMode, VectorEnv, VectorWrapper
 from gymnasium.vector.utils import batch_space
 from stable_baselines3.common.vec_env.base_vec_env import VecEnv, VecEnvWrapper
 
@@ -41,7 +44,8 @@ def seed_task(task: Go1TerrainTask, ids: np.ndarray, seeds: list[int | None]) ->
 
 
 class Go1VectorEnv(VectorEnv):
-    """``gym.make_vec(id, num_envs=N)``: N robots stepped together on ``mujoco.batch``.
+    """N robots stepped together on ``mujoco.batch``, same-step autoreset (``gym.make_vec(id,
+    num_envs=N, autoreset_mode=AutoresetMode.SAME_STEP)``; other modes: ``make_go1_vec_env``).
 
     Info values are (N, ...) arrays with the keys of ``Go1Env``'s info. When robots finish an
     episode, ``info['final_obs']`` (N, 47) holds their last observations, ``info['final_info']``
@@ -63,6 +67,8 @@ class Go1VectorEnv(VectorEnv):
     ) -> None:
         if max_episode_steps is not None:  # gym.make_vec passes the registered time limit
             kwargs.setdefault("episode_length_s", max_episode_steps * PHYSICS_DT * kwargs.get("substeps", 4))
+        if render_mode not in (None, *self.metadata["render_modes"]):
+            raise ValueError(f"render_mode must be one of {self.metadata['render_modes']} or None, got {render_mode!r}")
         self.config = TaskConfig.from_kwargs(**kwargs)
         self.task = Go1TerrainTask(num_envs, self.config)
         self.num_envs = num_envs
@@ -96,13 +102,98 @@ class Go1VectorEnv(VectorEnv):
     def set_command(self, ids, command) -> None:
         self.task.set_command(ids, command)
 
-    def render(self):
+    def render(self) -> tuple[np.ndarray, ...] | None:
+        """One frame per robot (Gymnasium's vector contract), with ``render_mode="rgb_array"``."""
         if self.render_mode == "rgb_array":
-            return self._renderer.render(0)
+            return tuple(self._renderer.render(i) for i in range(self.num_envs))
         return None
 
     def close_extras(self, **kwargs: Any) -> None:
         self._renderer.close()
+
+
+class AutoresetModeAdapter(VectorWrapper):
+    """A same-step-autoreset vector env (``Go1VectorEnv``, or the estimator wrapper over it) seen
+    through Gymnasium's ``NEXT_STEP`` or ``DISABLED`` autoreset mode.
+
+    * ``NEXT_STEP``: the step in which a robot's episode ends returns its last observation (no
+      ``final_obs``); the next step resets it and returns its first observation, reward 0, not
+      terminated or truncated, and ignores its action.
+    * ``DISABLED``: the ending step returns the last observation; the robot must be reset with
+      ``reset(options={"reset_mask": mask})`` before the next step (a step before that is refused).
+
+    Underneath, the ended robot was reset in the ending step already; ``NEXT_STEP`` resets it once
+    more in the following step, so that what the user sees is the episode the robot is in.
+    Other attributes (``task``, ``estimation``, ``set_command``...) are the wrapped env's.
+    """
+
+    def __init__(self, env: VectorEnv, autoreset_mode: AutoresetMode) -> None:
+        super().__init__(env)
+        if env.metadata.get("autoreset_mode") != AutoresetMode.SAME_STEP:
+            raise ValueError("AutoresetModeAdapter wraps a SAME_STEP vector env")
+        if autoreset_mode == AutoresetMode.SAME_STEP:
+            raise ValueError("SAME_STEP is the wrapped env's own mode: use it without the adapter")
+        self.autoreset_mode = autoreset_mode
+        self.metadata = {**env.metadata, "autoreset_mode": autoreset_mode}
+        self._ended = np.zeros(env.num_envs, dtype=bool)
+
+    def __getattr__(self, name: str) -> Any:
+        if name.startswith("_"):
+            raise AttributeError(name)
+        return getattr(self.env, name)
+
+    def reset(self, *, seed: int | list[int] | None = None, options: dict | None = None):
+        obs, info = self.env.reset(seed=seed, options=options)
+        mask = (options or {}).get("reset_mask")
+        if mask is None:
+            self._ended[:] = False
+        else:
+            self._ended[np.asarray(mask, dtype=bool)] = False
+        return obs, info
+
+    def step(self, actions):
+        if self.autoreset_mode == AutoresetMode.DISABLED and self._ended.any():
+            raise RuntimeError(
+                f"robots {np.flatnonzero(self._ended).tolist()} ended their episodes: with autoreset_mode DISABLED "
+                "reset them first, reset(options={'reset_mask': mask})"
+            )
+        obs, reward, terminated, truncated, info = self.env.step(actions)
+        obs, reward, terminated, truncated = obs.copy(), reward.copy(), terminated.copy(), truncated.copy()
+        done = terminated | truncated
+        final = info.pop("final_obs", None)
+        for key in ("_final_obs", "final_info", "_final_info"):
+            info.pop(key, None)
+        if done.any():
+            obs[done] = final[done]
+        pending = self._ended.copy() if self.autoreset_mode == AutoresetMode.NEXT_STEP else np.zeros_like(done)
+        if pending.any():  # the step after the end: a fresh episode, the action ignored
+            fresh, fresh_info = self.env.reset(options={"reset_mask": pending})
+            obs[pending] = fresh[pending]
+            reward[pending] = 0.0
+            terminated[pending] = truncated[pending] = False
+            for key, value in fresh_info.items():
+                if key in info and np.shape(info[key])[:1] == (self.num_envs,):
+                    info[key] = np.array(info[key], copy=True)
+                    info[key][pending] = value[pending]
+        self._ended = (terminated | truncated) & ~pending
+        return obs, reward, terminated, truncated, info
+
+
+def autoreset_adapted(env: VectorEnv, autoreset_mode: AutoresetMode | str) -> VectorEnv:
+    """``env`` (same-step) in ``autoreset_mode``; a clear error for an unknown mode."""
+    try:
+        mode = autoreset_mode if isinstance(autoreset_mode, AutoresetMode) else AutoresetMode(autoreset_mode)
+    except ValueError:
+        known = ", ".join(m.name for m in AutoresetMode)
+        raise ValueError(f"autoreset_mode must be one of {known}, got {autoreset_mode!r}") from None
+    return env if mode == AutoresetMode.SAME_STEP else AutoresetModeAdapter(env, mode)
+
+
+def make_go1_vec_env(
+    num_envs: int = 256, autoreset_mode: AutoresetMode | str = AutoresetMode.NEXT_STEP, **kwargs: Any
+) -> VectorEnv:
+    """Vector entry point of the base ids: ``Go1VectorEnv`` in ``autoreset_mode``."""
+    return autoreset_adapted(Go1VectorEnv(num_envs=num_envs, **kwargs), autoreset_mode)
 
 
 class Go1SB3VecEnv(VecEnv):

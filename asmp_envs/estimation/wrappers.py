@@ -12,12 +12,12 @@ from typing import Any
 import gymnasium as gym
 import numpy as np
 from gymnasium import spaces
-from gymnasium.vector import VectorEnv, VectorWrapper
+from gymnasium.vector import AutoresetMode, VectorEnv, VectorWrapper
 from gymnasium.vector.utils import batch_space
 from stable_baselines3.common.vec_env import VecEnvWrapper
 
 from asmp_envs.envs.go1_env import Go1Env, first_of_batch
-from asmp_envs.envs.vector import Go1SB3VecEnv, Go1VectorEnv
+from asmp_envs.envs.vector import Go1SB3VecEnv, Go1VectorEnv, autoreset_adapted
 from asmp_envs.estimation.concurrent import ConcurrentEstimation, EstimationConfig
 from asmp_envs.estimation.estimator import Estimator, estimator_from_checkpoint
 
@@ -200,12 +200,20 @@ def make_asmp_env(**kwargs: Any) -> gym.Env:
     return EstimatorWrapper(Go1Env(**task_kwargs), estimator_path=kwargs.get("estimator_path"), **est_kwargs)
 
 
-def make_asmp_vec_env(num_envs: int = 256, max_episode_steps: int | None = None, **kwargs: Any) -> VectorEnv:
-    """Vector entry point of the ``ASMP-Go1-*`` ids: ``Go1VectorEnv`` in an ``EstimatorVectorEnv``."""
+def make_asmp_vec_env(
+    num_envs: int = 256,
+    max_episode_steps: int | None = None,
+    autoreset_mode: AutoresetMode | str = AutoresetMode.NEXT_STEP,
+    **kwargs: Any,
+) -> VectorEnv:
+    """Vector entry point of the ``ASMP-Go1-*`` ids: ``Go1VectorEnv`` in an ``EstimatorVectorEnv``
+    (both same-step), seen in Gymnasium's ``autoreset_mode``: the estimator's histories restart
+    with each robot's episode in every mode."""
     est_kwargs, task_kwargs = split_kwargs(kwargs)
     cfg = EstimationConfig.from_kwargs(est_kwargs)
     env = Go1VectorEnv(num_envs=num_envs, max_episode_steps=max_episode_steps, **task_kwargs)
-    return EstimatorVectorEnv(env, cfg, make_estimator(cfg, kwargs.get("estimator_path")))
+    return autoreset_adapted(EstimatorVectorEnv(env, cfg, make_estimator(cfg, kwargs.get("estimator_path"))),
+                             autoreset_mode)  # fmt: skip
 
 
 def split_kwargs(kwargs: dict[str, Any]) -> tuple[dict[str, Any], dict[str, Any]]:
