@@ -61,7 +61,7 @@ def test_same_seed_same_trajectory():
 def test_batched_env_matches_single_envs():
     n, seed, steps = 4, 10, 60
     vec = gym.make_vec("Go1Terrain-v0", num_envs=n, **SMALL)
-    assert isinstance(vec, Go1VectorEnv)
+    assert isinstance(vec.unwrapped, Go1VectorEnv)
     singles = [gym.make("Go1Terrain-v0", **SMALL) for _ in range(n)]
     vobs, vinfo = vec.reset(seed=seed)
     sobs = np.array([e.reset(seed=seed + i)[0] for i, e in enumerate(singles)])
@@ -239,7 +239,7 @@ def test_nan_in_one_robot_resets_it_and_leaves_the_others_bit_for_bit():
 
 
 def test_gymnasium_vector_env_same_step_autoreset():
-    env = gym.make_vec("Go1Friction-v0", num_envs=8, episode_length_s=0.2, **SMALL)
+    env = gym.make_vec("Go1Friction-v0", num_envs=8, episode_length_s=0.2, autoreset_mode="SameStep", **SMALL)
     assert env.metadata["autoreset_mode"] == gym.vector.AutoresetMode.SAME_STEP
     env.reset(seed=0)
     for _ in range(10):

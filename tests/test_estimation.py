@@ -231,7 +231,7 @@ def test_batched_gymnasium_variant_matches_single_envs():
 
 
 def test_batched_gymnasium_variant_autoreset_gives_final_policy_obs():
-    vec = gym.make_vec("ASMP-Go1-Passive-v0", num_envs=3, episode_length_s=0.1, **SMALL)
+    vec = gym.make_vec("ASMP-Go1-Passive-v0", num_envs=3, episode_length_s=0.1, autoreset_mode="SameStep", **SMALL)
     vec.reset(seed=0)
     for _ in range(5):
         obs, _, term, trunc, info = vec.step(np.zeros((3, 12)))
