@@ -2,6 +2,7 @@
 from an empty folder (no checkout on the path)."""
 
 import json
+import shutil
 import subprocess
 import sys
 import sysconfig
@@ -49,9 +50,15 @@ def installed(tmp_path_factory):
     """A fresh virtualenv with the wheel installed (no network: --no-deps, and the test env's own
     packages reachable through a .pth file, after the venv's own site-packages)."""
     tmp = tmp_path_factory.mktemp("wheel")
+    source = tmp / "source"  # a copy: an in-tree build/ folder could carry stale modules into the wheel
+    source.mkdir()
+    for name in ("setup.cfg", "pyproject.toml", "README.md"):
+        shutil.copy2(ROOT / name, source / name)
+    for pkg in ("asmp_envs", "zoo"):
+        shutil.copytree(ROOT / pkg, source / pkg, ignore=shutil.ignore_patterns("__pycache__", "*.pyc"))
     build = subprocess.run(
-        [sys.executable, "-m", "pip", "wheel", str(ROOT), "--no-deps", "--no-build-isolation", "-w", str(tmp / "dist")],
-        capture_output=True, text=True, timeout=600,
+        [sys.executable, "-m", "pip", "wheel", str(source), "--no-deps", "--no-build-isolation",
+         "-w", str(tmp / "dist")], capture_output=True, text=True, timeout=600,
     )  # fmt: skip
     assert build.returncode == 0, build.stdout[-3000:] + build.stderr[-3000:]
     (wheel,) = (tmp / "dist").glob("asmp_gym-*.whl")

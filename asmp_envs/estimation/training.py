@@ -52,7 +52,9 @@ class EstimatorTrainer:
     rollout) takes ``updates_per_rollout`` Adam steps on minibatches of ``batch_size`` drawn
     uniformly from the training robots' pairs in the buffer, then scores the newest rollout's
     held-out robots (never trained on). Why a replay and many small steps: the offline fit on a
-    walking policy's data needed ~10k steps to reach what the data holds (GUIDE §2); one epoch
+    walking policy's data (410k pairs of the Passive-SE policy on tiles at 1 m/s, Adam 1e-3, batches
+    of 1024) reached held-out R² 0.62 on roughness and 0.34 on friction only after ~40 epochs,
+    ~10k steps, where the concurrent estimator had −0.03 and 0.06; one epoch
     over each rollout gave ~5 steps per rollout, ~1.4k in a 6M-step run.
     """
 

@@ -15,7 +15,8 @@ from typing import Any
 from asmp_envs.sim.terrain import TERRAIN_TYPES
 
 # Weights of Appendix Table 1 (paper), with the gait terms as walk-these-ways implements them:
-# penalty-valued terms (<= 0) with scale +4 (GUIDE §3). A scaled term's group in the
+# penalty-valued terms (<= 0) with scale +4 (walk-these-ways, go1_gym/envs/rewards/corl_rewards.py:
+# tracking_contacts_shaped_force/_vel). A scaled term's group in the
 # "positive_exp" combination is the sign of its value, not of its weight.
 DEFAULT_REWARD_SCALES: dict[str, float] = {
     "tracking_lin_vel": 1.0,

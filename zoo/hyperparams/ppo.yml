@@ -4,11 +4,13 @@
 # 4 minibatches, entropy 0.01, value coefficient 1.0, lr 1e-3, Adam, reward normalisation.
 # Adapted for 2 CPU cores: 1024 robots in one batched env (n_envs: 1 is rl-zoo3's placeholder
 # env, replaced by zoo.hooks.batched_env), so a rollout is 21 x 1024 = 21504 steps and a
-# minibatch 5376; the networks are 128-128 ELU (the 512-256-128 of legged_gym runs at a quarter of
-# the speed here, GUIDE §2); lr decays linearly 1e-3 -> 0; initial action std 0.5.
+# minibatch 5376; the networks are 128-128 ELU (with SB3's PPO on 2 cores, 1024 envs, a free
+# environment, 128-128 trains at about 40k steps/s and legged_gym's 512-256-128 at about 9k);
+# lr decays linearly 1e-3 -> 0; initial action std 0.5.
 #
-# The reward is the env's default, the paper's (walk-these-ways' positive * exp(negative / 0.02)
-# with the gait terms as penalties, grouped by the sign of their value; GUIDE §3).
+# The reward is the env's default, the paper's: walk-these-ways' total = positive * exp(negative / 0.02)
+# (its only_positive_rewards_ji22_style), each scaled term grouped by the sign of its value, with the
+# gait terms as walk-these-ways' go1_gym/envs/rewards/corl_rewards.py writes them: penalties, scale +4.
 #
 # The estimator (EstimatorCallback) takes 32 Adam steps of 1024 pairs per rollout from a replay of
 # the last 4 rollouts (~86k pairs): about 7x the gradient steps of one epoch of 4096-batches, at
