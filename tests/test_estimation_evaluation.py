@@ -152,3 +152,32 @@ def test_history_ablation_refits_every_length_on_the_same_steps_and_refuses_long
     assert all(np.isfinite(r["friction_loss"]) for r in result["lengths"].values())
     with pytest.raises(ValueError, match="1..5"):
         history_ablation(agent, grid, (3, 6), show_progress=False)
+
+
+def test_resensing_metrics_time_entries_and_convergence():
+    from asmp_envs.estimation.resensing import ResensingWorld, resensing_metrics
+
+    world = ResensingWorld(types=("ice", "grass"), rows=1, robots_per_row=1, seconds=0.4, horizon_s=0.1)
+    dt = 0.02
+    mu = np.array([0.25] * 5 + [3.0] * 10 + [0.25] * 5, np.float32)[:, None]  # two entries
+    est = mu.copy()
+    est[5:9] = 1.0  # grass read late: within 0.3 from step 9, 4 steps after the entry
+    data = {"mu": mu, "estimate": est, "alive": np.ones_like(mu, bool), "fell": np.zeros(1, bool), "dt": dt}
+    r = resensing_metrics(data, world)
+    assert r["entries"] == 2  # the first tile is not an entry
+    assert r["time_to_converge_s"]["median"] == pytest.approx((4 * dt + 0.0) / 2)
+    assert r["at_1s"]["entries"] == 1 and r["at_1s"]["mean_abs_error"] == 0.0  # 5 steps after entering grass
+    first = r["by_time_since_entry"][0]  # 0-0.5 s after an entry: grass steps 5..14, ice steps 15..19
+    assert first["mean_estimate_by_type"]["grass"] == pytest.approx((4 * 1.0 + 6 * 3.0) / 10)
+    assert r["mean_estimate_by_type"]["ice"]["mean_estimate"] == pytest.approx(0.25)
+
+
+def test_resensing_world_layout_changes_type_at_every_border_and_refuses_bad_input():
+    from asmp_envs.estimation.resensing import ResensingWorld
+
+    layout = ResensingWorld(rows=4, cols=8).layout()
+    for row in layout:
+        assert all(a != b for a, b in zip(row, row[1:], strict=False))
+    assert len({tuple(r) for r in layout}) > 1
+    with pytest.raises(ValueError, match="types"):
+        ResensingWorld(types=("ice", "lava"))
