@@ -384,5 +384,6 @@ def test_evaluate_resensing_cli_scores_a_shipped_agent(tmp_path):
     run([str(agent), "--labels", "active", "--rows", "2", "--robots-per-row", "2", "--seconds", "4",
          "--out", str(tmp_path)], tmp_path, module="zoo.evaluate_resensing")  # fmt: skip
     r = json.loads((tmp_path / "active.json").read_text())
-    assert r["robots"] == 4 and r["entries"] > 0 and set(r["mean_estimate_by_type"]) == {"ice", "gravel", "brick", "grass"}
+    assert r["robots"] == 4 and r["entries"] > 0
+    assert set(r["mean_estimate_by_type"]) == {"ice", "gravel", "brick", "grass"}
     assert len(r["by_time_since_entry"]) == 5 and r["command"].startswith("python -m zoo.evaluate_resensing")
