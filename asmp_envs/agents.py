@@ -27,6 +27,10 @@ from asmp_envs.estimation.concurrent import EstimationConfig
 from asmp_envs.estimation.estimator import Estimator, estimator_from_checkpoint
 from asmp_envs.estimation.wrappers import EstimatorVecEnv, split_kwargs
 
+# The shipped Passive-SE of a checkout (trained_agents/ is not in the wheel): what vision collects
+# with and planning measures costs with unless told another agent.
+DEFAULT_AGENT = Path(__file__).resolve().parents[1] / "trained_agents" / "ppo" / "ASMP-Go1-Passive-v0_1"
+
 
 @dataclass
 class Agent:

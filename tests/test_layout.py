@@ -63,3 +63,32 @@ def test_the_result_files_the_drivers_keep_are_not_ignored_by_git():
     ]
     proc = subprocess.run(["git", "check-ignore", "--no-index", *kept], cwd=ROOT, capture_output=True, text=True)
     assert proc.stdout.strip() == "", f"ignored by git: {proc.stdout}"
+
+
+def _imports(path: Path) -> set[str]:
+    import ast
+
+    names = set()
+    for node in ast.walk(ast.parse(path.read_text())):
+        if isinstance(node, ast.Import):
+            names |= {a.name for a in node.names}
+        elif isinstance(node, ast.ImportFrom) and node.module and node.level == 0:
+            names.add(node.module)
+    return names
+
+
+def test_imports_point_one_way():
+    """sim <- tasks <- envs <- estimation <- (vision <- planning); the zoo is above all of them."""
+    forbidden = {
+        "asmp_envs/sim": ("asmp_envs.tasks", "asmp_envs.envs", "asmp_envs.estimation", "asmp_envs.vision",
+                          "asmp_envs.planning", "zoo"),
+        "asmp_envs/tasks": ("asmp_envs.envs", "asmp_envs.estimation", "asmp_envs.vision", "asmp_envs.planning", "zoo"),
+        "asmp_envs/estimation": ("asmp_envs.vision", "asmp_envs.planning", "zoo"),
+        "asmp_envs/vision": ("asmp_envs.planning", "zoo"),
+        "asmp_envs/planning": ("zoo",),
+    }  # fmt: skip
+    bad = []
+    for folder, names in forbidden.items():
+        for path in sorted((ROOT / folder).glob("*.py")):
+            bad += [f"{path.relative_to(ROOT)} imports {m}" for m in _imports(path) if m.startswith(names)]
+    assert not bad, bad

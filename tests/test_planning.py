@@ -159,8 +159,7 @@ def test_cost_function_command_writes_json_and_png(tmp_path):
 
 
 def test_the_follower_walks_the_shipped_agent_along_a_path_and_films_it(tmp_path):
-    from asmp_envs.agents import load_agent
-    from asmp_envs.planning.costs import DEFAULT_AGENT
+    from asmp_envs.agents import DEFAULT_AGENT, load_agent
     from asmp_envs.planning.follower import execute_path
 
     agent = load_agent(DEFAULT_AGENT)

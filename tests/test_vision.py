@@ -11,8 +11,7 @@ from asmp_envs.vision.dataset import SEG_ROBOT, SEG_SKY, TraversalDataset
 
 @pytest.fixture(scope="module")
 def agent():
-    from asmp_envs.agents import load_agent
-    from asmp_envs.planning.costs import DEFAULT_AGENT
+    from asmp_envs.agents import DEFAULT_AGENT, load_agent
 
     return load_agent(DEFAULT_AGENT)
 

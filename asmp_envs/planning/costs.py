@@ -27,10 +27,10 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
+from asmp_envs.agents import DEFAULT_AGENT
 from asmp_envs.commands import recorded_command
 from asmp_envs.extras import require
 
-DEFAULT_AGENT = Path(__file__).resolve().parents[2] / "trained_agents" / "ppo" / "ASMP-Go1-Passive-v0_1"
 FRICTIONS = tuple(float(m) for m in np.round(np.arange(0.25, 3.01, 0.25), 2))
 TASKS = {"free": 0.0, "drag": 1.0}  # task name -> payload mass (kg)
 HEADING_GAIN = 2.0  # (rad/s) per rad of heading error
@@ -54,7 +54,7 @@ def measure_speeds(
 ) -> dict[str, Any]:
     """Forward displacement per second and falls of ``robots`` robots at each μ (one batch)."""
     from asmp_envs.envs.vector import batched_base
-    from asmp_envs.planning.follower import heading
+    from asmp_envs.tasks.locomotion import heading
 
     mus = np.repeat(np.asarray(frictions, dtype=float), robots)
     n = len(mus)

@@ -18,6 +18,8 @@ from typing import Any
 import numpy as np
 from tqdm import tqdm
 
+from asmp_envs.tasks.locomotion import heading
+
 
 def densify(xy: np.ndarray, spacing: float = 0.05) -> tuple[np.ndarray, np.ndarray]:
     """The polyline resampled every ``spacing`` m, and the arc length at each point."""
@@ -163,12 +165,6 @@ def execute_path(
         video.parent.mkdir(parents=True, exist_ok=True)
         imageio.mimwrite(video, frames, fps=int(round(1 / (5 * task.dt))), macro_block_size=8)
     return Execution(times, fell, dev_sum / np.maximum(count, 1), dev_max, [np.array(tr) for tr in traj])
-
-
-def heading(quat: np.ndarray) -> np.ndarray:
-    """Yaw (rad) of (N, 4) w-x-y-z quaternions."""
-    w, x, y, z = quat.T
-    return np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
 
 
 def overhead_camera(task, height: int, width: int):

@@ -63,6 +63,12 @@ def _normal_cdf(x: np.ndarray, sigma: float) -> np.ndarray:
     return 0.5 * (1.0 + _erf(x / (sigma * math.sqrt(2.0))))
 
 
+def heading(quat: np.ndarray) -> np.ndarray:
+    """Yaw (rad) of (N, 4) w-x-y-z quaternions."""
+    w, x, y, z = np.asarray(quat).T
+    return np.arctan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z))
+
+
 def quat_to_mat(q: np.ndarray) -> np.ndarray:
     """(N, 4) wxyz unit quaternions -> (N, 3, 3) rotation matrices (body to world)."""
     w, x, y, z = q[:, 0], q[:, 1], q[:, 2], q[:, 3]
@@ -412,11 +418,7 @@ class Go1TerrainTask:
         sl = slice(None) if ids is None else ids
         qpos, qvel, sd = self.qpos[sl], self.qvel[sl], self.sensordata[sl]
         rot = quat_to_mat(qpos[:, 3:7])
-        quat = qpos[:, 3:7]
-        yaw = np.arctan2(
-            2 * (quat[:, 0] * quat[:, 3] + quat[:, 1] * quat[:, 2]),
-            1 - 2 * (quat[:, 2] ** 2 + quat[:, 3] ** 2),
-        )
+        yaw = heading(qpos[:, 3:7])
         foot_pos = np.stack([sd[:, s] for s in self._foot_pos], axis=1)  # (N, 4, 3) world
         foot_vel = np.stack([sd[:, s] for s in self._foot_vel], axis=1)
         return {

@@ -195,7 +195,7 @@ def collect(
 ) -> dict[str, Any]:
     """Record ``minutes`` of camera time (over all robots) into the data set at ``out``."""
     from asmp_envs.envs.vector import batched_base
-    from asmp_envs.planning.follower import heading
+    from asmp_envs.tasks.locomotion import heading
 
     camera = dict(camera or {"model": "perspective", "width": 320, "height": 240, "fovy_deg": 75.0})
     out = Path(out)
@@ -277,8 +277,7 @@ def collect(
 
 
 def main(argv: list[str] | None = None) -> None:
-    from asmp_envs.agents import load_agent
-    from asmp_envs.planning.costs import DEFAULT_AGENT
+    from asmp_envs.agents import DEFAULT_AGENT, load_agent
 
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
     p.add_argument("--agent", type=Path, default=DEFAULT_AGENT)
