@@ -28,14 +28,15 @@ import torch
 
 from asmp_envs.agents import load_agent
 from asmp_envs.estimation.estimator import load_checkpoint
-from asmp_envs.estimation.evaluation import EvaluationGrid, _Histories, predict_histories, rollout
+from asmp_envs.estimation.refit import Histories, predict_histories
+from asmp_envs.estimation.rollouts import EvaluationGrid, rollout
 
 
 def friction_losses(estimator: torch.nn.Module, rollouts, history_length: int) -> dict[str, float]:
     """Mean squared friction error per rollout (every robot, every valid step) and over all."""
     out, sq = {}, []
     for r in rollouts:
-        pred, target = predict_histories(estimator, _Histories([r], history_length, np.arange(r.obs.shape[1]), 1))
+        pred, target = predict_histories(estimator, Histories([r], history_length, np.arange(r.obs.shape[1]), 1))
         sq.append((pred[:, 0] - target[:, 0]) ** 2)
         out[r.name] = float(sq[-1].mean())
     out["all"] = float(np.concatenate(sq).mean())

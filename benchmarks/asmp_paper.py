@@ -410,7 +410,7 @@ def plot_figure5(summary: dict, path: Path) -> None:
     matplotlib.use("Agg")
     import matplotlib.pyplot as plt
 
-    from asmp_envs.estimation.evaluation import HIST_EDGES
+    from asmp_envs.estimation.metrics import HIST_EDGES
 
     fig, ax = plt.subplots(1, 3, figsize=(14, 4))
     for v in FIGURE5:

@@ -26,7 +26,7 @@ from tqdm import tqdm
 from asmp_envs.agents import load_agent, predict
 from asmp_envs.envs.rendering import SceneRenderer
 from asmp_envs.envs.vector import batched_base
-from asmp_envs.estimation.evaluation import contact_slip, foot_slip_speeds
+from asmp_envs.estimation.rollouts import contact_slip, foot_slip_speeds
 
 FEET = ("FR", "FL", "RR", "RL")
 

@@ -25,7 +25,8 @@ import numpy as np
 import torch
 
 from asmp_envs.estimation.estimator import OUTPUT_NAMES, Estimator
-from asmp_envs.estimation.evaluation import EvaluationGrid, _Histories, rollout
+from asmp_envs.estimation.refit import Histories
+from asmp_envs.estimation.rollouts import EvaluationGrid, rollout
 from asmp_envs.estimation.training import regression_metrics
 
 RESULTS = Path(__file__).parent / "results"
@@ -84,8 +85,8 @@ def main() -> None:
     h = agent.estimator.history_length
     robots = np.arange(args.robots)
     data = {
-        "train": _Histories([data_roll], h, robots[robots % 5 != 0], stride=1),
-        "test": _Histories([data_roll], h, robots[robots % 5 == 0], stride=3),
+        "train": Histories([data_roll], h, robots[robots % 5 != 0], stride=1),
+        "test": Histories([data_roll], h, robots[robots % 5 == 0], stride=3),
     }
     print(f"collected {data_roll.valid.sum():,} valid pairs in {collect_s:.0f} s; "
           f"train {len(data['train']):,}, test {len(data['test']):,}")  # fmt: skip

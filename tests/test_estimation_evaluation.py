@@ -9,19 +9,10 @@ import torch
 from asmp_envs.envs.vector import Go1SB3VecEnv
 from asmp_envs.estimation.concurrent import EstimationConfig
 from asmp_envs.estimation.estimator import Estimator
-from asmp_envs.estimation.evaluation import (
-    EvaluationGrid,
-    Rollout,
-    _Histories,
-    _spearman,
-    compare,
-    contact_slip,
-    evaluate_agent,
-    falls_by_condition,
-    foot_slip_speeds,
-    on_policy_metrics,
-    rollout,
-)
+from asmp_envs.estimation.evaluation import compare, evaluate_agent
+from asmp_envs.estimation.metrics import falls_by_condition, on_policy_metrics, spearman
+from asmp_envs.estimation.refit import Histories
+from asmp_envs.estimation.rollouts import EvaluationGrid, Rollout, contact_slip, foot_slip_speeds, rollout
 from asmp_envs.estimation.wrappers import EstimatorVecEnv
 
 
@@ -54,7 +45,7 @@ def test_histories_rebuilt_from_stored_observations_are_the_concurrent_ones():
     assert r.obs.shape == (20, 10, 47) and r.valid[:4].sum() == 0 and r.valid[4:].all()
     np.testing.assert_allclose(r.robot_mu, np.repeat([0.5, 2.0], 5))
     np.testing.assert_allclose(r.target[4:, :, 0], np.broadcast_to(r.robot_mu, (16, 10)))  # constant μ
-    d = _Histories([r], 5, np.arange(10), stride=1)
+    d = Histories([r], 5, np.arange(10), stride=1)
     assert len(d) == 16 * 10
     hist, target = d.batch(torch.arange(len(d)))
     idx = d.index.numpy()
@@ -120,9 +111,9 @@ def test_a_friction_or_roughness_the_env_cannot_make_is_refused_with_the_range()
 
 
 def test_spearman_handles_ties_and_order():
-    assert _spearman(np.array([1.0, 2, 3, 4]), np.array([10.0, 20, 30, 40])) == pytest.approx(1.0)
-    assert _spearman(np.array([1.0, 2, 3, 4]), np.array([4.0, 3, 2, 1])) == pytest.approx(-1.0)
-    assert _spearman(np.array([1.0, 1, 2, 2]), np.array([0.5, 0.5, 3, 3])) == pytest.approx(1.0)
+    assert spearman(np.array([1.0, 2, 3, 4]), np.array([10.0, 20, 30, 40])) == pytest.approx(1.0)
+    assert spearman(np.array([1.0, 2, 3, 4]), np.array([4.0, 3, 2, 1])) == pytest.approx(-1.0)
+    assert spearman(np.array([1.0, 1, 2, 2]), np.array([0.5, 0.5, 3, 3])) == pytest.approx(1.0)
 
 
 def test_foot_slip_counts_only_feet_in_contact():

@@ -23,7 +23,8 @@ import numpy as np
 import torch
 
 from asmp_envs.commands import recorded_command
-from asmp_envs.estimation.evaluation import EvaluationGrid, compare, evaluate_agent, plot
+from asmp_envs.estimation.evaluation import EvaluationGrid, compare, evaluate_agent
+from asmp_envs.estimation.plots import plot
 
 
 def _fmt(x) -> str:

@@ -1,0 +1,156 @@
+"""Data informativeness: a fresh estimator fitted on a frozen policy's rollouts, then scored.
+
+The policy's per-step observations are stored and histories built from them on demand (stored
+histories would be gigabytes). A variant is then judged by what its behaviour reveals, not by
+how well its concurrent estimator trained.
+"""
+
+from __future__ import annotations
+
+from typing import Any
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from asmp_envs.estimation.estimator import Estimator
+from asmp_envs.estimation.metrics import estimate_scores
+from asmp_envs.estimation.rollouts import Rollout
+
+
+class Histories:
+    """(history, target) pairs built on demand from the rollouts' per-step observations."""
+
+    def __init__(self, rollouts: list[Rollout], h: int, robots: np.ndarray, stride: int) -> None:
+        self.h = h
+        self.obs = [torch.from_numpy(r.obs) for r in rollouts]
+        self.target = [torch.from_numpy(r.target) for r in rollouts]
+        idx = []
+        for c, r in enumerate(rollouts):
+            keep = r.valid.copy()  # valid steps have h observations of the first episode behind them
+            keep[np.arange(len(keep)) % stride != 0] = False
+            keep[:, ~np.isin(np.arange(keep.shape[1]), robots)] = False
+            t, i = np.nonzero(keep)
+            idx.append(np.stack([np.full(len(t), c), t, i], axis=1))
+        self.index = torch.from_numpy(np.concatenate(idx)).long()
+        self.offsets = torch.arange(-h + 1, 1)
+
+    def __len__(self) -> int:
+        return len(self.index)
+
+    def batch(self, rows: torch.Tensor) -> tuple[torch.Tensor, torch.Tensor]:
+        idx = self.index[rows]
+        hists, targets = [], []
+        for c in idx[:, 0].unique():
+            sel = idx[idx[:, 0] == c]
+            t, i = sel[:, 1], sel[:, 2]
+            hists.append(self.obs[int(c)][t[:, None] + self.offsets, i[:, None]])
+            targets.append(self.target[int(c)][t, i])
+        return torch.cat(hists), torch.cat(targets)
+
+    def all(self, chunk: int = 8192):
+        for start in range(0, len(self), chunk):
+            yield self.batch(torch.arange(start, min(start + chunk, len(self))))
+
+
+def predict_histories(estimator: Estimator, data: Histories) -> tuple[np.ndarray, np.ndarray]:
+    """(prediction, target) in physical units for every pair of ``data``."""
+    preds, targets = [], []
+    with torch.no_grad():
+        for hist, target in data.all():
+            preds.append((estimator(hist) * estimator.target_scale).numpy())
+            targets.append(target.numpy())
+    return np.concatenate(preds), np.concatenate(targets)
+
+
+def refit(
+    rollouts: list[Rollout],
+    history_length: int,
+    hidden_sizes: tuple[int, ...],
+    stride: int = 4,
+    max_epochs: int = 30,
+    batch_size: int = 1024,
+    learning_rate: float = 1e-3,
+    max_grad_norm: float = 1.0,
+    seed: int = 0,
+    show_progress: bool = True,
+) -> dict[str, Any]:
+    """Fit a fresh estimator on the frozen policy's data; score it on held-out robots.
+
+    Robots ``i % 5 == 0`` are held out for the score, ``i % 5 == 1`` pick the epoch whose weights
+    are scored (the lowest validation loss), the rest train. Every ``stride``-th valid step is used.
+
+    The schedule is fixed so that two scorings of one agent agree: ``max_epochs`` epochs of Adam
+    with the learning rate annealed from ``learning_rate`` to 0 on a cosine, and gradients clipped
+    at ``max_grad_norm``. An earlier version stopped after 3 epochs without improvement at a
+    constant learning rate: on two rollouts of the same agent that differed by 0.3 % its
+    validation loss spiked (0.58 -> 1.08) and stopped at epoch 6 in one scoring and ran 40 in the
+    other, and the refit friction loss came out 0.256 against 0.085.
+    """
+    if max_epochs < 1:
+        raise ValueError(f"max_epochs must be >= 1, got {max_epochs}")
+    n = rollouts[0].obs.shape[1]
+    robots = np.arange(n)
+    split = {"train": robots[robots % 5 >= 2], "val": robots[robots % 5 == 1], "test": robots[robots % 5 == 0]}
+    data = {k: Histories(rollouts, history_length, v, stride) for k, v in split.items()}
+    gen = torch.Generator().manual_seed(seed)
+    with torch.random.fork_rng():
+        torch.manual_seed(seed)
+        est = Estimator(history_length, hidden_sizes)
+    opt = torch.optim.Adam(est.parameters(), lr=learning_rate)
+    steps_per_epoch = -(-len(data["train"]) // batch_size)
+    schedule = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=max(max_epochs * steps_per_epoch, 1))
+    scale = est.target_scale
+
+    def loss_on(d: Histories) -> float:
+        est.eval()
+        total, count = 0.0, 0
+        with torch.no_grad():
+            for hist, target in d.all():
+                total += float(((est(hist) - target / scale) ** 2).sum(dim=1).sum())
+                count += len(hist)
+        return total / max(count, 1)
+
+    best, best_state, curve = np.inf, None, []
+    bar = tqdm(range(max_epochs), desc="refit", leave=False, disable=not show_progress)
+    for _ in bar:
+        est.train()
+        order = torch.randperm(len(data["train"]), generator=gen)
+        for start in range(0, len(order), batch_size):
+            hist, target = data["train"].batch(order[start : start + batch_size])
+            loss = ((est(hist) - target / scale) ** 2).mean(dim=0).sum()
+            opt.zero_grad(set_to_none=True)
+            loss.backward()
+            torch.nn.utils.clip_grad_norm_(est.parameters(), max_grad_norm)
+            opt.step()
+            schedule.step()
+        val = loss_on(data["val"])
+        curve.append(val)
+        bar.set_postfix(val=f"{val:.4f}")
+        if val < best:
+            best = val
+            best_state = {k: v.clone() for k, v in est.state_dict().items()}
+    est.load_state_dict(best_state)
+    est.eval()
+    result: dict[str, Any] = {
+        "epochs": len(curve),
+        "best_epoch": int(np.argmin(curve)) + 1,
+        "validation_curve": curve,
+        "schedule": f"Adam, lr {learning_rate:g} cosine-annealed to 0 over {max_epochs} epochs, "
+        f"grad norm {max_grad_norm:g}",
+        "samples": {k: len(v) for k, v in data.items()},
+        "hidden_sizes": list(hidden_sizes),
+        "history_length": history_length,
+        "stride": stride,
+    }
+    for subset, rolls in (
+        ("grid", [r for r in rollouts if r.name != "tiled"]),
+        ("tiled", [r for r in rollouts if r.name == "tiled"]),
+    ):
+        if not rolls:
+            continue
+        pred, target = predict_histories(est, Histories(rolls, history_length, split["test"], 1))
+        # on a constant-μ world the target μ is the robot's μ
+        mu = np.round(target[:, 0].astype(float), 4) if subset == "grid" else None
+        result[subset] = estimate_scores(pred, target, mu)
+    return result
