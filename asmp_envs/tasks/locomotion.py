@@ -239,48 +239,72 @@ class Go1TerrainTask:
         if set(options) - known:
             raise ValueError(f"unknown reset options {sorted(set(options) - known)}; known: {sorted(known)}")
         friction_override = self._friction_option(options)
-        cfg, w = self.cfg, self.world
-        ex, ey = w.extent
-        b = self.batch
-        b.reset(ids, stage=mujoco.mjtStage.mjSTAGE_NONE)
-        for i in ids:
+        self.batch.reset(ids, stage=mujoco.mjtStage.mjSTAGE_NONE)
+        for i in ids:  # each robot draws from its own generator, always in this order
             rng = self.rngs[i]
-            if friction_override is not None:
-                mu = friction_override
-            elif cfg.friction_source == "type":
-                mu = self.tile_type_friction
-            elif cfg.friction_source == "robot":
-                mu = np.full(w.num_tiles, rng.uniform(*cfg.friction_range))
-            else:
-                mu = rng.uniform(*cfg.friction_range, size=w.num_tiles)
-            self.tile_friction[i] = mu
-            mx, my = max(ex - cfg.spawn_margin, 0.0), max(ey - cfg.spawn_margin, 0.0)
-            xy = rng.uniform([-mx, -my], [mx, my])
-            yaw = rng.uniform(-np.pi, np.pi)
-            if "spawn_xy" in options:
-                xy = np.asarray(options["spawn_xy"], dtype=float)
-            if "spawn_yaw" in options:
-                yaw = float(options["spawn_yaw"])
-            self.added_mass[i] = rng.uniform(*cfg.added_mass_range)
-            self.motor_strength[i] = rng.uniform(*cfg.motor_strength_range)
-            q = go1.DEFAULT_POSE + rng.uniform(-cfg.joint_noise, cfg.joint_noise, size=12)
-            self.gait_phase[i] = rng.uniform()
-            tile = w.tile_at(xy)
-            z = go1.NOMINAL_HEIGHT + self.tile_roughness[tile] / 2 + 0.01
-            self.qpos[i, 0:3] = (xy[0], xy[1], z)
-            self.qpos[i, 3:7] = (np.cos(yaw / 2), 0, 0, np.sin(yaw / 2))
-            self.qpos[i, self._jq] = q
-            if self._payload_qpos is not None:  # the box rests behind the robot, rope nearly taut
-                a = self._payload_qpos
-                bxy = xy + payload_offset() * np.array([np.cos(yaw), np.sin(yaw)])
-                bz = PAYLOAD_SIZE[2] + self.tile_roughness[w.tile_at(bxy)] + 0.01
-                self.qpos[i, a : a + 3] = (bxy[0], bxy[1], bz)
-                self.qpos[i, a + 3 : a + 7] = (np.cos(yaw / 2), 0, 0, np.sin(yaw / 2))
-            self.prev_xy[i] = xy
-            self.prev_yaw[i] = yaw
+            self.tile_friction[i] = self._sample_friction(rng, friction_override)
+            xy, yaw = self._sample_spawn(rng, options)
+            q = self._sample_body(i, rng)
+            self._place_robot(i, xy, yaw, q)
             if "command" in options:
                 self.fixed_command[i] = options["command"]
             self._resample_command(i)
+        self._apply_to_batch(ids)
+
+    def _sample_friction(self, rng: np.random.Generator, override: np.ndarray | None) -> np.ndarray:
+        """μ of every tile for one robot's episode, by ``friction_source`` (or the reset option)."""
+        cfg, w = self.cfg, self.world
+        if override is not None:
+            return override
+        if cfg.friction_source == "type":
+            return self.tile_type_friction
+        if cfg.friction_source == "robot":
+            return np.full(w.num_tiles, rng.uniform(*cfg.friction_range))
+        return rng.uniform(*cfg.friction_range, size=w.num_tiles)
+
+    def _sample_spawn(self, rng: np.random.Generator, options: dict) -> tuple[np.ndarray, float]:
+        """A spawn point away from the edges and a heading (the reset options win; drawn anyway,
+        so that an option does not shift the robot's later draws)."""
+        ex, ey = self.world.extent
+        mx, my = max(ex - self.cfg.spawn_margin, 0.0), max(ey - self.cfg.spawn_margin, 0.0)
+        xy = rng.uniform([-mx, -my], [mx, my])
+        yaw = rng.uniform(-np.pi, np.pi)
+        if "spawn_xy" in options:
+            xy = np.asarray(options["spawn_xy"], dtype=float)
+        if "spawn_yaw" in options:
+            yaw = float(options["spawn_yaw"])
+        return xy, yaw
+
+    def _sample_body(self, i: int, rng: np.random.Generator) -> np.ndarray:
+        """Domain randomisation of robot ``i`` (added mass, motor strength, gait phase); its
+        initial joint positions."""
+        cfg = self.cfg
+        self.added_mass[i] = rng.uniform(*cfg.added_mass_range)
+        self.motor_strength[i] = rng.uniform(*cfg.motor_strength_range)
+        q = go1.DEFAULT_POSE + rng.uniform(-cfg.joint_noise, cfg.joint_noise, size=12)
+        self.gait_phase[i] = rng.uniform()
+        return q
+
+    def _place_robot(self, i: int, xy: np.ndarray, yaw: float, q: np.ndarray) -> None:
+        """Robot ``i`` (and its payload, if any) at ``xy``, ``yaw``, above the tile's roughness."""
+        w = self.world
+        z = go1.NOMINAL_HEIGHT + self.tile_roughness[w.tile_at(xy)] / 2 + 0.01
+        self.qpos[i, 0:3] = (xy[0], xy[1], z)
+        self.qpos[i, 3:7] = (np.cos(yaw / 2), 0, 0, np.sin(yaw / 2))
+        self.qpos[i, self._jq] = q
+        if self._payload_qpos is not None:  # the box rests behind the robot, rope nearly taut
+            a = self._payload_qpos
+            bxy = xy + payload_offset() * np.array([np.cos(yaw), np.sin(yaw)])
+            bz = PAYLOAD_SIZE[2] + self.tile_roughness[w.tile_at(bxy)] + 0.01
+            self.qpos[i, a : a + 3] = (bxy[0], bxy[1], bz)
+            self.qpos[i, a + 3 : a + 7] = (np.cos(yaw / 2), 0, 0, np.sin(yaw / 2))
+        self.prev_xy[i] = xy
+        self.prev_yaw[i] = yaw
+
+    def _apply_to_batch(self, ids: np.ndarray) -> None:
+        """Write the sampled friction, mass and motor strength into the batch's models, zero the
+        velocities and action history, and compute the first observation."""
+        b = self.batch
         self.geom_friction[ids[:, None], self.scene.tile_geom_ids[None, :], 0] = self.tile_friction[ids]
         self.body_mass[ids, self.scene.trunk_body_id] = self._nominal_mass + self.added_mass[ids]
         ms = self.motor_strength[ids][:, None]
