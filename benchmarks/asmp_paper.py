@@ -41,6 +41,8 @@ from pathlib import Path
 
 import numpy as np
 
+from asmp_envs.commands import shown_path
+
 sys.path.insert(0, str(Path(__file__).resolve().parent))
 from asmp_recipe import ROBOT_MU, ROOT, Trial, evaluate, train  # noqa: E402
 
@@ -183,7 +185,7 @@ def resolved(trial: Trial, runs: list[Trial]) -> Trial:
     source = base_of(trial, runs)
     if source is None:
         return trial
-    folder = shown(kept(source)) if "_base_" not in source.name and is_kept(source) else source.run_dir
+    folder = shown_path(kept(source)) if "_base_" not in source.name and is_kept(source) else source.run_dir
     return replace(trial, warm_start=str(folder))
 
 
@@ -191,11 +193,6 @@ def kept(trial: Trial) -> Path:
     """Where a finished run is kept (committed): ``<out>/runs/<name>/ppo/<env>_1/``, a run folder
     that ``load_agent``, ``zoo.evaluate`` and ``zoo.train --warm-start`` take as it is."""
     return trial.out / "runs" / trial.name / "ppo" / f"{trial.env}_1"
-
-
-def shown(path: Path) -> str:
-    """A path as the result files record it: relative to the repository when inside it."""
-    return str(path.relative_to(ROOT)) if path.is_relative_to(ROOT) else str(path)
 
 
 def is_kept(trial: Trial) -> bool:
@@ -321,7 +318,7 @@ def summarise(runs: list[Trial], stage: str | None = None) -> dict:
         ref = _estimation(partner) if partner is not None else None
         if r is None or ref is None or not is_kept(t):
             continue
-        row = {"seed": t.seed, "run": shown(kept(t)), "steps": chain_steps(t, runs), "curve": curve(t, runs)}
+        row = {"seed": t.seed, "run": shown_path(kept(t)), "steps": chain_steps(t, runs), "curve": curve(t, runs)}
         for measure in ("on_policy", "refit"):
             g, rg = r[measure]["grid"], ref[measure]["grid"]
             for loss in ("friction_loss", "roughness_loss"):

@@ -92,3 +92,26 @@ def test_imports_point_one_way():
         for path in sorted((ROOT / folder).glob("*.py")):
             bad += [f"{path.relative_to(ROOT)} imports {m}" for m in _imports(path) if m.startswith(names)]
     assert not bad, bad
+
+
+def test_result_files_name_no_folder_of_the_machine_that_made_them():
+    import re
+
+    pattern = re.compile(r'"(/(?:work|home|root|tmp|Users|mnt)/[^"]*)"|(?:^|\s)(/(?:work|home|root|tmp|Users)/\S+)')
+    bad = []
+    for top in ("benchmarks/results", "trained_agents"):
+        for path in (ROOT / top).rglob("*"):
+            if path.suffix in {".json", ".yml", ".md", ".txt"} and path.is_file():
+                for m in pattern.finditer(path.read_text(errors="replace")):
+                    bad.append(f"{path.relative_to(ROOT)}: {m.group(0).strip()[:80]}")
+    assert not bad, bad[:10]
+
+
+def test_recorded_paths_are_relative_to_the_repository():
+    from asmp_envs.commands import REPOSITORY, recorded_command, shown_path
+
+    assert shown_path(REPOSITORY / "trained_agents" / "x") == "trained_agents/x"
+    assert shown_path(REPOSITORY.parent / "data" / "x") == "../data/x"
+    assert shown_path("data/x") == "data/x"
+    cmd = recorded_command("m", ["--train", f"a={REPOSITORY.parent / 'data'}", str(REPOSITORY / "c.yml")])
+    assert cmd == "python -m m --train a=../data c.yml"

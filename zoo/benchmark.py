@@ -39,7 +39,7 @@ from typing import Any
 
 import numpy as np
 
-from asmp_envs.commands import recorded_command
+from asmp_envs.commands import recorded_command, shown_path
 from zoo.cli import split_passthrough
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -89,7 +89,7 @@ def run_one(args: argparse.Namespace, train_args: list[str]) -> None:
     steps, train_s = final["timesteps"], final["train_wall_s"]
     result = {
         "algo": args.algo, "seed": args.seed, "env_id": args.env, "budget_minutes": args.minutes,
-        "train_args": train_args, "run": str(run_dir), "steps": steps, "train_minutes": train_s / 60,
+        "train_args": train_args, "run": shown_path(run_dir), "steps": steps, "train_minutes": train_s / 60,
         "process_minutes": (time.time() - t0) / 60, "steps_per_s": steps / train_s,
         "final_return": last_returns(run_dir), "speed_error": final["mean_speed_error"],
         "falls": final["falls"], "check_robots": final["num_robots"],

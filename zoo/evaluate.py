@@ -22,6 +22,7 @@ import torch
 from stable_baselines3.common.vec_env import VecEnv
 from tqdm import tqdm
 
+from asmp_envs.commands import shown_path
 from asmp_envs.envs.vector import batched_base, spawn_line
 from asmp_envs.estimation.estimator import OUTPUT_NAMES
 from asmp_envs.estimation.odometry import integrate_odometry
@@ -201,8 +202,8 @@ def main(argv: list[str] | None = None) -> None:
         env.close()
         print(f"vx {vx}: speed error {runs[-1]['mean_speed_error']:.3f} m/s, survival {runs[-1]['survival']:.2f}")
     results = {
-        "run": str(args.run_dir),
-        "model": str(agent.model_path),
+        "run": shown_path(args.run_dir),
+        "model": shown_path(agent.model_path),
         "env_id": agent.env_id,
         "seed": args.seed,
         "world_seed": args.world_seed,

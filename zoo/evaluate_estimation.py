@@ -22,7 +22,7 @@ from pathlib import Path
 import numpy as np
 import torch
 
-from asmp_envs.commands import recorded_command
+from asmp_envs.commands import recorded_command, shown_path
 from asmp_envs.estimation.evaluation import EvaluationGrid, compare, evaluate_agent
 from asmp_envs.estimation.plots import plot
 
@@ -76,14 +76,15 @@ def main(argv: list[str] | None = None) -> dict:
         path = args.out / f"{label}.json"
         if path.is_file() and not args.force:
             cached = json.loads(path.read_text())
-            if cached.get("grid") == json.loads(json.dumps(grid.to_dict())) and cached.get("run") == str(run_dir):
+            same_grid = cached.get("grid") == json.loads(json.dumps(grid.to_dict()))
+            if same_grid and cached.get("run") == shown_path(run_dir):
                 print(f"{label}: reusing {path}")
                 results[label] = cached
                 continue
         agent = load_agent(run_dir, args.model)
         print(f"{label}: evaluating {run_dir} ({agent.env_id})")
         r = evaluate_agent(agent, grid, {"stride": args.refit_stride, "max_epochs": args.refit_max_epochs})
-        r.update(run=str(run_dir), model=str(agent.model_path), env_id=agent.env_id, label=label)
+        r.update(run=shown_path(run_dir), model=shown_path(agent.model_path), env_id=agent.env_id, label=label)
         path.write_text(json.dumps(r, indent=1, default=float) + "\n")
         results[label] = r
     if args.no_summary:

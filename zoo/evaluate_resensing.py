@@ -16,7 +16,7 @@ from pathlib import Path
 
 import torch
 
-from asmp_envs.commands import recorded_command
+from asmp_envs.commands import recorded_command, shown_path
 from asmp_envs.estimation.resensing import ResensingWorld, evaluate_resensing
 
 
@@ -48,9 +48,8 @@ def main(argv: list[str] | None = None) -> dict:
     for label, run_dir in zip(labels, args.runs, strict=True):
         agent = load_agent(run_dir)
         r = evaluate_resensing(agent, world)
-        r.update(
-            run=str(run_dir), label=label, env_id=agent.env_id, command=recorded_command("zoo.evaluate_resensing", argv)
-        )
+        command = recorded_command("zoo.evaluate_resensing", argv)
+        r.update(run=shown_path(run_dir), label=label, env_id=agent.env_id, command=command)
         (args.out / f"{label}.json").write_text(json.dumps(r, indent=1) + "\n")
         results[label] = r
         at = r["at_1s"]

@@ -19,7 +19,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecNormalize, unwrap_vec_no
 
 import zoo.hooks
 from asmp_envs.agents import load_agent, normalization_path
-from asmp_envs.commands import recorded_command
+from asmp_envs.commands import recorded_command, shown_path
 from asmp_envs.estimation.estimator import check_compatible
 from asmp_envs.estimation.training import EstimatorCallback, find_estimator_env, has_estimator_env
 from asmp_envs.sim import set_mujoco_log_file
@@ -266,9 +266,9 @@ def warm_start(model: BaseAlgorithm, run_dir: str | Path) -> dict[str, Any]:
         + ". Fresh: step count 0, learning-rate schedule, PPO and estimator optimiser state."
     )
     return {
-        "source_run": str(run_dir),
+        "source_run": shown_path(run_dir),
         "source_env_id": source.env_id,
-        "source_model": str(source.model_path),
+        "source_model": shown_path(source.model_path),
         "source_timesteps": int(source.model.num_timesteps),
         "taken": taken,
         "summary": summary,

@@ -33,6 +33,7 @@ import torch
 from torch import nn
 
 from asmp_envs.agents import Agent, load_agent
+from asmp_envs.commands import shown_path
 from asmp_envs.estimation.estimator import OUTPUT_NAMES, Estimator
 from asmp_envs.extras import require
 from asmp_envs.tasks.locomotion import OBS_LAYOUT
@@ -122,7 +123,7 @@ def export(agent: Agent, out: Path, check_steps: int = 50) -> dict:
     _export(policy, torch.zeros(2, policy.obs_dim), out / "policy.onnx", "obs", "action")
     report: dict = {
         "source_run": str(agent.model_path.parent),
-        "model": str(agent.model_path),
+        "model": shown_path(agent.model_path),
         "env_id": agent.env_id,
         "policy": {
             "file": "policy.onnx",

@@ -28,7 +28,7 @@ import numpy as np
 from tqdm import tqdm
 
 from asmp_envs.agents import DEFAULT_AGENT
-from asmp_envs.commands import recorded_command
+from asmp_envs.commands import recorded_command, shown_path
 from asmp_envs.extras import require
 
 FRICTIONS = tuple(float(m) for m in np.round(np.arange(0.25, 3.01, 0.25), 2))
@@ -166,7 +166,7 @@ def measure_cost_functions(
     agent = load_agent(agent_dir)
     t0 = time.time()
     result: dict[str, Any] = {
-        "agent": str(agent_dir),
+        "agent": shown_path(agent_dir),
         "agent_model": agent.model_path.name,
         "agent_model_sha256": file_sha256(agent.model_path),
         "protocol": f"{robots} robots per μ in parallel, {seconds:g} s, commanded 1.0 m/s forward on constant μ, "

@@ -25,7 +25,7 @@ from typing import Any
 
 import numpy as np
 
-from asmp_envs.commands import recorded_command
+from asmp_envs.commands import recorded_command, shown_path
 from asmp_envs.planning.costmap import CostMap, GroundGrid, polyline_cost
 from asmp_envs.planning.costs import DEFAULT_AGENT, CostFunction
 
@@ -132,7 +132,7 @@ def run(
     rgb, mu_image, camera = overhead_view(agent)
     grid = GroundGrid.covering((-COLS * TILE / 2, COLS * TILE / 2), (-ROWS * TILE / 2, ROWS * TILE / 2), 0.1)
     result: dict[str, Any] = {
-        "agent": str(agent_dir),
+        "agent": shown_path(agent_dir),
         "cost_functions": str(costs_path),
         "scene": {
             "tiles": f"{ROWS} x {COLS} of {TILE} m",
@@ -163,7 +163,7 @@ def run(
         on = {"pavement": seen & (np.abs(mu_image - 1.6) < 1e-6), "grass": seen & (np.abs(mu_image - 3.0) < 1e-6)}
         pred_plans["mean_predicted_mu"] = {kind: float(mu_pred[0][mask].mean()) for kind, mask in on.items()}
         pred_plans["rmse_vs_true_mu"] = float(np.sqrt(np.mean((mu_pred[0][seen] - mu_image[seen]) ** 2)))
-        result.setdefault("plans_from_prediction", {})[label] = {"model": str(model_path), **pred_plans}
+        result.setdefault("plans_from_prediction", {})[label] = {"model": shown_path(model_path), **pred_plans}
     for task, cf in costs.items():
         cmap = CostMap.from_mu_image(mu_image, camera, grid, cf)
         maps[task] = cmap

@@ -26,7 +26,7 @@ import numpy as np
 import torch
 from tqdm import tqdm
 
-from asmp_envs.commands import recorded_command
+from asmp_envs.commands import recorded_command, shown_path
 from asmp_envs.vision.dataset import TraversalDataset
 from asmp_envs.vision.labels import dataset_world, frame_labels
 from asmp_envs.vision.model import (
@@ -221,7 +221,10 @@ def run(
 
     type_mus = {name: TERRAIN_TYPES[name].friction for name in test_ds.manifest["world"]["types"]}
     views = overhead_views(test_ds)
-    result: dict[str, Any] = {"train_sets": {k: str(v) for k, v in train_sets.items()}, "test_set": str(test)}
+    result: dict[str, Any] = {
+        "train_sets": {k: shown_path(v) for k, v in train_sets.items()},
+        "test_set": shown_path(test),
+    }
     result["backbone"] = conv_name if backbone is not None else "ConvBackbone(seed=0), random weights"
     result["rows"] = {}
     heads: dict[str, tuple[str, Any]] = {}
