@@ -31,6 +31,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import os
 import shlex
 import shutil
 import subprocess
@@ -450,17 +451,33 @@ def figures(runs: list[Trial], out: Path = OUT) -> dict:
     return summary
 
 
+def loading_files(env: str) -> list[str]:
+    """What loading a run folder needs, relative to it."""
+    return [f"{env}.zip", "estimator.pt", *(f"{env}/{name}" for name in ("vecnormalize.pkl", "config.yml", "args.yml"))]
+
+
+def link_loading_files(src: Path, folder: Path, env: str) -> None:
+    """``folder``'s loading files as relative symbolic links to the kept run ``src``: the repository
+    holds one copy of each (git stores the links; every loader follows them)."""
+    for rel in loading_files(env):
+        target, link = src / rel, folder / rel
+        if not target.is_file():
+            continue
+        link.parent.mkdir(parents=True, exist_ok=True)
+        if link.is_symlink() or link.exists():
+            link.unlink()
+        link.symlink_to(os.path.relpath(target, link.parent))
+
+
 def package_agent(trial: Trial, dest: Path, quick: bool = False) -> Path:
-    """Copy what loading needs (model, normalisation, estimator, config) from the kept run, then
+    """Link what loading needs (model, normalisation, estimator, config) to the kept run, then
     evaluate it (``zoo.evaluate``: JSON + PNG) and record an MP4 (``zoo.enjoy``) into it."""
     src = kept(trial)
     folder = dest / "ppo" / f"{trial.env}_1"
     if folder.exists():
         shutil.rmtree(folder)
     (folder / trial.env).mkdir(parents=True)
-    shutil.copy2(src / f"{trial.env}.zip", folder)
-    shutil.copy2(src / "estimator.pt", folder)
-    copy_run_settings(src, folder, trial.env)
+    link_loading_files(src, folder, trial.env)
     (folder / trial.env / "command.txt").write_text("python " + shlex.join(trial.command()) + "\n")
     size = ["--num-envs", "4", "--seconds", "2"] if quick else []
     py = [sys.executable, "-m"]
@@ -497,6 +514,17 @@ def agents(runs: list[Trial], dest: Path = AGENTS, quick: bool = False, variants
     (dest / "agents.json").write_text(json.dumps(chosen, indent=1) + "\n")
     write_agents_readme(chosen, dest)
     return chosen
+
+
+def relink(runs: list[Trial], dest: Path = AGENTS) -> None:
+    """Point the shipped agents' loading files at their kept runs again (``agents`` does it when it
+    packages; this mends folders that hold copies)."""
+    for v, entry in json.loads((dest / "agents.json").read_text()).items():
+        stage = entry.get("stage", "branch")
+        name = f"{v}_s{entry['seed']}" if stage == "branch" else f"{v}_{stage}_s{entry['seed']}"
+        trial = next(t for t in runs if t.name == name)
+        link_loading_files(kept(trial), dest / entry["folder"], trial.env)
+        print(f"{entry['folder']}: linked to {shown_path(kept(trial))}")
 
 
 BEGIN, END = "<!-- agents: benchmarks/asmp_paper.py agents -->", "<!-- end agents -->"
@@ -537,7 +565,7 @@ def write_agents_readme(chosen: dict, dest: Path) -> None:
 
 def main(argv: list[str] | None = None) -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("action", choices=["run", "figures", "agents", "list"])
+    p.add_argument("action", choices=["run", "figures", "agents", "relink", "list"])
     p.add_argument("--seeds", type=int, nargs="+", default=list(SEEDS), help="in the order they train")
     p.add_argument("--staged", nargs="+", default=list(STAGED), choices=STAGED,
                    help="the variants whose branches are staged (default: all four)")  # fmt: skip
@@ -553,6 +581,8 @@ def main(argv: list[str] | None = None) -> None:
         figures(plan())
     elif args.action == "figures":
         figures(runs)
+    elif args.action == "relink":
+        relink(runs)
     else:
         print(json.dumps(agents(runs, variants=tuple(args.variants or ())), indent=1))
 

@@ -115,3 +115,19 @@ def test_recorded_paths_are_relative_to_the_repository():
     assert shown_path("data/x") == "data/x"
     cmd = recorded_command("m", ["--train", f"a={REPOSITORY.parent / 'data'}", str(REPOSITORY / "c.yml")])
     assert cmd == "python -m m --train a=../data c.yml"
+
+
+def test_no_file_is_committed_twice_in_the_runs_and_the_shipped_agents():
+    import hashlib
+
+    def digests(top: str, pattern: str) -> dict[str, str]:
+        out = {}
+        for path in (ROOT / top).glob(pattern):
+            if path.is_file() and not path.is_symlink():
+                out[hashlib.sha256(path.read_bytes()).hexdigest()] = str(path.relative_to(ROOT))
+        return out
+
+    shipped = digests("trained_agents", "**/*")
+    runs = digests("benchmarks/results", "**/runs/**/*")
+    twice = sorted(f"{shipped[h]} = {runs[h]}" for h in set(shipped) & set(runs))
+    assert not twice, twice  # the shipped agent links to its kept run instead
