@@ -1,0 +1,121 @@
+"""Why the concurrent estimator scores worse than the mean on roughness on its own training data.
+
+    python benchmarks/asmp_roughness_diagnosis.py --out benchmarks/results/asmp/roughness_diagnosis.json
+
+Runs an agent (default the shipped Active-SE) on its training distribution (its own task
+settings: tiles, sampled commands) and splits the roughness score of its own estimator by what
+might explain it: the per-step target (the mean tile roughness under the feet in contact),
+histories that span a tile border, standing or slow commands, the first steps of an episode,
+and the held-out score as the training log computes it (R² over one rollout's held-out robots)
+against R² pooled over all steps. Also the R² a perfect tile-level predictor would get against
+the per-step target (how much of the target no estimator can know from its history).
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+from pathlib import Path
+
+import numpy as np
+import torch
+from tqdm import tqdm
+
+from asmp_envs.agents import load_agent
+from asmp_envs.commands import recorded_command, shown_path
+from asmp_envs.envs.vector import batched_base
+from asmp_envs.estimation.training import find_estimator_env
+
+ROOT = Path(__file__).resolve().parent.parent
+DEFAULT = ROOT / "trained_agents" / "ppo" / "ASMP-Go1-Active-v0_1"
+
+
+def r2(pred: np.ndarray, target: np.ndarray) -> float:
+    var = target.var()
+    return float(1 - np.mean((pred - target) ** 2) / var) if len(target) > 1 and var > 0 else float("nan")
+
+
+def main(argv: list[str] | None = None) -> dict:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--agent", type=Path, default=DEFAULT)
+    p.add_argument("--robots", type=int, default=256)
+    p.add_argument("--seconds", type=float, default=10.0)
+    p.add_argument("--seed", type=int, default=777)
+    p.add_argument("--out", type=Path, required=True)
+    args = p.parse_args(argv)
+    torch.set_num_threads(1)
+    agent = load_agent(args.agent)
+    env = agent.make_env(args.robots, args.seed, nthread=1)
+    base, est_env = batched_base(env), find_estimator_env(env)
+    task = base.task
+    h = est_env.cfg.history_length
+    steps = int(round(args.seconds / task.dt))
+    n = args.robots
+    rec = {k: np.zeros((steps, n), np.float32) for k in ("est", "target", "trunk", "cmd", "speed")}
+    since_reset = np.zeros(n, int)
+    age = np.zeros((steps, n), int)
+    obs = env.reset()
+    for t in tqdm(range(steps), desc="rollout"):
+        actions, _ = agent.model.predict(obs, deterministic=True)
+        rec["cmd"][t] = np.linalg.norm(task.command[:, :2], axis=1)
+        obs, _, dones, _ = env.step(actions)
+        info = base.last_info
+        rec["est"][t] = info["estimate"][:, 1]
+        rec["target"][t] = info["estimation_target"][:, 1]
+        rec["trunk"][t] = task.tile_roughness[info["trunk_tile"]]
+        rec["speed"][t] = np.linalg.norm(info["base_lin_vel"][:, :2], axis=1)
+        since_reset += 1
+        age[t] = since_reset
+        since_reset[dones] = 0
+    env.close()
+    target, est, trunk = rec["target"], rec["est"], rec["trunk"]
+    full = age >= h  # the history holds h observations of this episode
+    # a history spans a border when the per-step target changed within its window
+    changed = np.zeros_like(full)
+    for t in range(steps):
+        lo = max(0, t - h + 1)
+        changed[t] = (target[lo : t + 1] != target[t]).any(axis=0)
+    moving = rec["cmd"] >= 0.3
+    rows: dict[str, dict] = {}
+
+    def score(name: str, sel: np.ndarray) -> None:
+        rows[name] = {"steps": int(sel.sum()), "r2": r2(est[sel], target[sel]),
+                      "mean_target_cm": float(100 * target[sel].mean()),
+                      "mean_estimate_cm": float(100 * est[sel].mean()),
+                      "rmse_cm": float(100 * np.sqrt(np.mean((est[sel] - target[sel]) ** 2)))}  # fmt: skip
+
+    score("all steps", np.ones_like(full, bool))
+    score("history full (the first 30 steps of an episode left out)", full)
+    score("history full, one tile level in the window", full & ~changed)
+    score("history full, the window spans a border", full & changed)
+    score("history full, commanded >= 0.3 m/s", full & moving)
+    score("history full, commanded < 0.3 m/s", full & ~moving)
+    score("history full, moving, one tile level", full & moving & ~changed)
+    # the held-out score of the training log: R² over one rollout (21 steps) of every 8th robot
+    held = np.arange(n) % 8 == 0
+    batches = [r2(est[t : t + 21, held].ravel(), target[t : t + 21, held].ravel()) for t in range(h, steps - 21, 21)]
+    per_level = {}
+    for level in np.unique(np.round(trunk[full], 4)):
+        sel = full & ~changed & np.isclose(target, level)
+        if sel.any():
+            mean = float(100 * est[sel].mean())
+            per_level[f"{100 * level:g} cm"] = {"steps": int(sel.sum()), "mean_estimate_cm": mean}
+    result = {
+        "agent": shown_path(args.agent), "robots": n, "seconds": args.seconds, "history_length": h,
+        "scores": rows,
+        "heldout_like_r2_per_rollout": {"mean": float(np.nanmean(batches)), "min": float(np.nanmin(batches)),
+                                        "max": float(np.nanmax(batches)), "rollouts": len(batches)},
+        "r2_pooled_history_full": rows["history full (the first 30 steps of an episode left out)"]["r2"],
+        "tile_level_predictor_r2": r2(trunk[full], target[full]),
+        "fraction_of_full_histories_spanning_a_border": float(changed[full].mean()),
+        "mean_estimate_by_level_one_level_windows": per_level,
+        "command": recorded_command("benchmarks/asmp_roughness_diagnosis.py", argv).replace("-m ", "", 1),
+    }  # fmt: skip
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(result, indent=1) + "\n")
+    print(json.dumps({k: v for k, v in result.items() if k != "command"}, indent=1))
+    return result
+
+
+if __name__ == "__main__":
+    main()
