@@ -51,9 +51,10 @@ class Agent:
         policy pads it and never reads it), so the agent is evaluated on what a robot senses.
         """
         kwargs = {**self.task_kwargs, **overrides}
-        env: VecEnv = Go1SB3VecEnv(num_envs=num_envs, seed=seed, info_keys=(), **kwargs)
-        if self.estimation is not None:
-            env = EstimatorVecEnv(env, dataclasses.replace(self.estimation, privileged_critic=False), self.estimator)
+        base = Go1SB3VecEnv(num_envs=num_envs, seed=seed, info_keys=(), **kwargs)
+        env: VecEnv = base
+        if self.estimation is not None and self.estimator is not None:
+            env = EstimatorVecEnv(base, dataclasses.replace(self.estimation, privileged_critic=False), self.estimator)
         obs_rms = self.policy_obs_rms()
         if obs_rms is not None:
             env = VecNormalize(env, training=False, norm_obs=True, norm_reward=False, clip_obs=self.clip_obs)
@@ -117,7 +118,14 @@ def algorithm_class(algo: str) -> type[BaseAlgorithm]:
     """The SB3 / sb3-contrib class that rl-zoo3 names ``algo`` (its run folders' parent)."""
     import stable_baselines3 as sb3
 
-    classes = {"a2c": sb3.A2C, "ddpg": sb3.DDPG, "dqn": sb3.DQN, "ppo": sb3.PPO, "sac": sb3.SAC, "td3": sb3.TD3}
+    classes: dict[str, type[BaseAlgorithm]] = {
+        "a2c": sb3.A2C,
+        "ddpg": sb3.DDPG,
+        "dqn": sb3.DQN,
+        "ppo": sb3.PPO,
+        "sac": sb3.SAC,
+        "td3": sb3.TD3,
+    }
     contrib = {"ars": "ARS", "crossq": "CrossQ", "qrdqn": "QRDQN", "ppo_lstm": "RecurrentPPO", "tqc": "TQC"}
     contrib["trpo"] = "TRPO"
     if algo in classes:
@@ -184,7 +192,7 @@ def load_agent(run_dir: str | Path, which: str = "final", device: str = "cpu") -
     return Agent(env_id, algo, model, model_path, obs_rms, clip_obs, estimation, estimator, task_kwargs)
 
 
-def predict(agent: Agent, obs: np.ndarray) -> np.ndarray:
+def predict(agent: Agent, obs: Any) -> np.ndarray:
     """Deterministic actions of a feed-forward agent (a recurrent one needs an ``Actor``)."""
     actions, _ = agent.model.predict(obs, deterministic=True)
     return actions
@@ -197,7 +205,7 @@ class Actor:
 
     def __init__(self, model: BaseAlgorithm) -> None:
         self.model = model
-        self._state = None
+        self._state: tuple[np.ndarray, ...] | None = None
         self._start: np.ndarray | None = None
 
     def __call__(self, obs: np.ndarray) -> np.ndarray:

@@ -74,11 +74,16 @@ def checkpoint_complete(zip_path: str | Path) -> bool:
     return True
 
 
+def _checkpoint_steps(path: str) -> int:
+    m = re.search(r"_(\d+)_steps", path)
+    return int(m.group(1)) if m else -1
+
+
 def latest_checkpoint(run_dir: str | Path) -> Path | None:
     """The newest complete ``rl_model_<N>_steps.zip`` of a run folder (see
     ``checkpoint_complete``), or None."""
     zips = glob.glob(os.path.join(run_dir, "rl_model_*_steps.zip"))
-    for path in sorted(zips, key=lambda p: int(re.search(r"_(\d+)_steps", p).group(1)), reverse=True):
+    for path in sorted(zips, key=_checkpoint_steps, reverse=True):
         if checkpoint_complete(path):
             return Path(path)
     return None

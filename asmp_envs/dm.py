@@ -23,7 +23,7 @@ import numpy as np
 
 from asmp_envs.extras import require
 
-dm_env = require("dm_env", "dm", "the dm_env interface (it comes with dm-control)")
+dm_env: Any = require("dm_env", "dm", "the dm_env interface (it comes with dm-control)")
 specs = dm_env.specs
 
 
@@ -40,15 +40,16 @@ class Go1DmEnv(dm_env.Environment):
         space = self._env.observation_space
         self._obs_spec = specs.Array(space.shape, np.float64, name="observation")
         act = self._env.action_space
+        assert isinstance(act, gym.spaces.Box)
         self._action_spec = specs.BoundedArray(act.shape, np.float32, act.low, act.high, name="action")
 
-    def reset(self) -> dm_env.TimeStep:
+    def reset(self) -> Any:  # a dm_env.TimeStep
         obs, self.info = self._env.reset(seed=self._seed)
         self._seed = None  # seed once; later episodes follow from the env's generator
         self._needs_reset = False
         return dm_env.restart(np.asarray(obs, dtype=np.float64))
 
-    def step(self, action) -> dm_env.TimeStep:
+    def step(self, action) -> Any:  # a dm_env.TimeStep
         if self._needs_reset:
             return self.reset()
         action = np.asarray(action, dtype=np.float32)

@@ -80,7 +80,7 @@ class AsymmetricActorCriticPolicy(ActorCriticPolicy):
         return data
 
     def _build_mlp_extractor(self) -> None:
-        self.mlp_extractor = AsymmetricMlpExtractor(
+        self.mlp_extractor = AsymmetricMlpExtractor(  # type: ignore[assignment]  # SB3 types it as its base
             self.features_dim, self.net_arch, self.activation_fn, self.actor_obs_dim
         )
 

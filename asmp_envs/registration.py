@@ -22,9 +22,10 @@ def register_envs() -> None:
     register_asmp_envs()
 
 
-def _register(env_id: str, kwargs: dict, **entry_points: str) -> None:
+def _register(env_id: str, kwargs: dict, entry_point: str, vector_entry_point: str) -> None:
     if env_id not in gym.registry:
-        gym.register(id=env_id, max_episode_steps=MAX_EPISODE_STEPS, kwargs=dict(kwargs), **entry_points)
+        gym.register(id=env_id, entry_point=entry_point, vector_entry_point=vector_entry_point,
+                     max_episode_steps=MAX_EPISODE_STEPS, kwargs=dict(kwargs))  # fmt: skip
 
 
 def register_base_envs() -> None:

@@ -43,8 +43,8 @@ def main(argv: list[str] | None = None) -> Path:
     speeds = []
     with imageio.get_writer(out, fps=fps, codec="libx264", macro_block_size=8) as writer:
         for _ in tqdm(range(int(args.seconds * fps)), desc="enjoy"):
-            obs, _, dones, _ = env.step(predict(agent, obs))
-            writer.append_data(renderer.render(0))
+            obs, _, dones, _ = env.step(predict(agent, obs))  # type: ignore[arg-type]  # a Box observation
+            writer.append_data(renderer.render(0))  # type: ignore[attr-defined]  # imageio's v2 writer
             speeds.append(base.last_info["base_lin_vel"][0, 0])
             if dones[0]:
                 break

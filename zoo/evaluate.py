@@ -53,8 +53,8 @@ def evaluate_tracking(
     ret = np.zeros(n)
     sums = {"speed_error": np.zeros(n), "xy_error": np.zeros(n), "yaw_error": np.zeros(n), "torque": np.zeros(n)}
     counts = np.zeros(n)
-    fr_err = [[] for _ in range(len(FRICTION_BINS) - 1)]
-    ro_err = [[] for _ in range(len(ROUGHNESS_BINS) - 1)]
+    fr_err: list[list[float]] = [[] for _ in range(len(FRICTION_BINS) - 1)]
+    ro_err: list[list[float]] = [[] for _ in range(len(ROUGHNESS_BINS) - 1)]
     odo_steps = int(round(odometry_seconds / task.dt))
     odo_est, odo_true, odo_yaw = [], [], []
     has_estimate = False
@@ -129,7 +129,7 @@ def evaluate_tracking(
     return out
 
 
-def _bins(edges: np.ndarray, errors: list[list[float]]) -> list[dict[str, float]]:
+def _bins(edges: np.ndarray, errors: list[list[float]]) -> list[dict[str, float | None]]:
     return [
         {"low": float(lo), "high": float(hi), "count": len(e), "mean_abs_error": float(np.mean(e)) if e else None}
         for lo, hi, e in zip(edges[:-1], edges[1:], errors, strict=True)

@@ -82,15 +82,17 @@ class ASMPExperimentManager(ExperimentManager):
         return result
 
     def _apply_stage(self, model: BaseAlgorithm) -> None:
-        if not has_estimator_env(model.get_env()):
+        env = model.get_env()
+        stage = self.stage
+        if env is None or stage is None or not has_estimator_env(env):
             raise SystemExit(f"--stage {self.stage} needs an ASMP-Go1-* id (a run with an estimator)")
-        if self.stage == "estimator":
-            norm = unwrap_vec_normalize(model.get_env())
+        if stage == "estimator":
+            norm = unwrap_vec_normalize(env)
             if norm is not None:  # the policy's inputs must not drift either
                 norm.training = False
-        report = {"stage": self.stage, "what": STAGES[self.stage], "learning_rate": model.learning_rate}
+        report = {"stage": stage, "what": STAGES[stage], "learning_rate": model.learning_rate}
         (Path(self.save_path) / "stage.json").write_text(json.dumps(report, indent=2, default=str) + "\n")
-        print(f"Stage {self.stage}: {STAGES[self.stage]}")
+        print(f"Stage {stage}: {STAGES[stage]}")
 
     def _preprocess_hyperparams(self, hyperparams: dict[str, Any]):
         if self.stage == "estimator":  # PPO's updates move nothing; the estimator has its own optimiser
@@ -166,7 +168,10 @@ class ASMPExperimentManager(ExperimentManager):
             return super().objective(trial)
         finally:
             self.n_evaluations = n_evaluations
-            rl_zoo3.exp_manager.HYPERPARAMS_SAMPLER["ppo"] = sampler
+            if sampler is None:
+                rl_zoo3.exp_manager.HYPERPARAMS_SAMPLER.pop("ppo", None)
+            else:
+                rl_zoo3.exp_manager.HYPERPARAMS_SAMPLER["ppo"] = sampler
 
     def _maybe_normalize(self, env: VecEnv, eval_env: bool) -> VecEnv:
         m = re.match(r"rl_model_(\d+)_steps\.zip$", os.path.basename(self.trained_agent or ""))
@@ -186,7 +191,7 @@ class ASMPExperimentManager(ExperimentManager):
             return super().learn(model)
         # rl-zoo3 calls model.learn(n, ...): continue the step count. Patched on the class for this
         # call only: a bound partial in the instance would be pickled into every checkpoint.
-        cls = type(model)
+        cls: Any = type(model)
         original = cls.learn
         cls.learn = functools.partialmethod(original, reset_num_timesteps=False)
         try:
@@ -239,7 +244,10 @@ def warm_start(model: BaseAlgorithm, run_dir: str | Path) -> dict[str, Any]:
     except RuntimeError as e:
         raise SystemExit(f"--warm-start: the networks of {run_dir} and of this run differ: {e}") from e
     taken = [f"policy and value weights ({len(model.policy.state_dict())} tensors)"]
-    norm = unwrap_vec_normalize(model.get_env())
+    env = model.get_env()
+    if env is None:
+        raise SystemExit("--warm-start: the new model has no env")
+    norm = unwrap_vec_normalize(env)
     vn_path = normalization_path(Path(run_dir), source.model_path)
     if norm is not None:
         if not vn_path.is_file():
@@ -248,8 +256,8 @@ def warm_start(model: BaseAlgorithm, run_dir: str | Path) -> dict[str, Any]:
             saved = pickle.load(f)
         norm.obs_rms, norm.ret_rms = saved.obs_rms, saved.ret_rms
         taken.append(f"observation and return normalisation ({saved.obs_rms.count:.0f} samples, {vn_path.name})")
-    est_env = find_estimator_env(model.get_env()) if has_estimator_env(model.get_env()) else None
-    if est_env is not None and source.estimator is not None:
+    est_env = find_estimator_env(env) if has_estimator_env(env) else None
+    if est_env is not None and source.estimator is not None and source.estimation is not None:
         # variant and reward targets may differ (that is the point); what shapes the estimator must not
         variant, targets = source.estimation.variant, source.estimation.targets
         check_compatible(source.estimator.metadata(variant, targets), est_env.estimator.metadata(variant, targets))

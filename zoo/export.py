@@ -27,7 +27,9 @@ from __future__ import annotations
 import argparse
 import json
 from pathlib import Path
+from typing import Any
 
+import gymnasium as gym
 import numpy as np
 import torch
 from torch import nn
@@ -45,6 +47,11 @@ VECNORM_EPSILON = 1e-8  # VecNormalize's default, which the zoo's runs use
 class OnnxPolicy(nn.Module):
     """Raw observation -> deterministic action, with the frozen normalisation inside."""
 
+    mean: torch.Tensor
+    std: torch.Tensor
+    low: torch.Tensor
+    high: torch.Tensor
+
     def __init__(self, agent: Agent) -> None:
         super().__init__()
         policy = agent.model.policy
@@ -53,7 +60,9 @@ class OnnxPolicy(nn.Module):
                 f"zoo.export writes feed-forward actor-critic policies ({', '.join(EXPORTABLE_POLICIES)}: PPO, A2C); "
                 f"this agent has a {type(policy).__name__}"
             )
-        width = policy.mlp_extractor.policy_net[0].in_features  # the actor's input (no privileged part)
+        extractor: Any = policy.mlp_extractor  # SB3 types nn.Module attributes loosely
+        actor = extractor.policy_net  # an nn.Sequential
+        width = actor[0].in_features  # the actor's input (no privileged part)
         if agent.obs_rms is not None:
             mean, var = agent.obs_rms.mean[:width], agent.obs_rms.var[:width]
             clip = float(agent.clip_obs)
@@ -62,9 +71,10 @@ class OnnxPolicy(nn.Module):
         self.register_buffer("mean", torch.as_tensor(mean, dtype=torch.float32))
         self.register_buffer("std", torch.as_tensor(np.sqrt(var + VECNORM_EPSILON), dtype=torch.float32))
         self.clip_obs = clip
-        self.actor = policy.mlp_extractor.policy_net
-        self.action_net = policy.action_net
+        self.actor = actor
+        self.action_net: Any = policy.action_net
         space = agent.model.action_space
+        assert isinstance(space, gym.spaces.Box)
         self.register_buffer("low", torch.as_tensor(space.low, dtype=torch.float32))
         self.register_buffer("high", torch.as_tensor(space.high, dtype=torch.float32))
         self.obs_dim = width
@@ -102,13 +112,13 @@ def rollout_inputs(agent: Agent, steps: int = 50, robots: int = 8, seed: int = 0
     out: dict[str, list] = {"raw": [], "actions": [], "history": [], "estimate": []}
     obs = env.reset()
     for _ in range(steps):
-        actions, _ = agent.model.predict(obs, deterministic=True)
+        actions, _ = agent.model.predict(obs, deterministic=True)  # type: ignore[arg-type]  # a Box obs
         out["raw"].append(env.get_original_obs() if hasattr(env, "get_original_obs") else obs)
         out["actions"].append(actions)
         if has_estimator_env(env):
             est_env = find_estimator_env(env)
             out["history"].append(est_env.estimation.history.copy())
-            out["estimate"].append(agent.estimator.predict(est_env.estimation.history))
+            out["estimate"].append(est_env.estimator.predict(est_env.estimation.history))
         obs, _, _, _ = env.step(actions)
     env.close()
     return {k: np.concatenate(v).astype(np.float32) for k, v in out.items() if v}

@@ -79,12 +79,13 @@ def batched_env(
     else:  # rl-zoo3's enjoy, record_video or evaluation outside this zoo: the robots it asked for
         n = venv.num_envs
     venv.close()
-    env: VecEnv = Go1SB3VecEnv(num_envs=n, seed=seed, info_keys=() if is_eval else info_keys,
-                               render_mode=render_mode, **task_kwargs)  # fmt: skip
+    base = Go1SB3VecEnv(num_envs=n, seed=seed, info_keys=() if is_eval else info_keys,
+                        render_mode=render_mode, **task_kwargs)  # fmt: skip
+    env: VecEnv = base
     if est_kwargs:
         cfg = EstimationConfig.from_kwargs(est_kwargs)
         key = f"{spec.id}:{sorted(kwargs.items())}"
         if key not in _SHARED_ESTIMATORS:
             _SHARED_ESTIMATORS[key] = make_estimator(cfg, estimator_path, seed=base_seed or 0)
-        env = EstimatorVecEnv(env, cfg, _SHARED_ESTIMATORS[key])
+        env = EstimatorVecEnv(base, cfg, _SHARED_ESTIMATORS[key])
     return VecMonitor(env, filename=monitor)

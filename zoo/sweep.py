@@ -152,7 +152,7 @@ def run_trial(config: dict[str, Any]) -> None:
     t0 = time.time()
     with open(log_folder / "train.log", "a") as log:
         subprocess.run([sys.executable, *cmd], cwd=config["_cwd"], stdout=log, stderr=subprocess.STDOUT, check=True)
-    metrics = summarise(log_folder)
+    metrics: dict[str, Any] = dict(summarise(log_folder))
     metrics.update(train_minutes=(time.time() - t0) / 60, steps=int(config["_steps"]), trial=trial_key(config))
     tune.report(metrics)
 
@@ -211,8 +211,8 @@ def main(argv: list[str] | None = None) -> list[dict[str, Any]]:
         p.error(f"{root} holds a different sweep ({spec_path}); choose another --name")
     spec_path.write_text(json.dumps(spec, indent=1) + "\n")
     configs = trial_configs(grid)
-    fixed = {"_root": str(root), "_cwd": os.getcwd(), "_steps": args.n_timesteps, "_save_freq": args.save_freq,
-             "_train_args": train_args}  # fmt: skip
+    fixed: dict[str, Any] = {"_root": str(root), "_cwd": os.getcwd(), "_steps": args.n_timesteps,
+                             "_save_freq": args.save_freq, "_train_args": train_args}  # fmt: skip
     param_space = {**fixed, "trial": tune.grid_search(configs)}
     ray.init(address=args.address, include_dashboard=False, log_to_driver=False, ignore_reinit_error=True)
     cpus = args.cpus_per_trial or (os.cpu_count() if args.address is None else 1)
@@ -220,7 +220,7 @@ def main(argv: list[str] | None = None) -> list[dict[str, Any]]:
     def trainable(config: dict[str, Any]) -> None:
         run_trial({**{k: v for k, v in config.items() if k != "trial"}, **config["trial"]})
 
-    resources = tune.with_resources(trainable, {"cpu": cpus})
+    resources = tune.with_resources(trainable, {"cpu": float(cpus or 1)})
     experiment = str(root / "ray")
     if tune.Tuner.can_restore(experiment):
         print(f"Resuming the sweep in {experiment}")
@@ -234,8 +234,9 @@ def main(argv: list[str] | None = None) -> list[dict[str, Any]]:
         )
     results = tuner.fit()
     rows = []
-    for result in results:
-        trial = result.config["trial"]
+    for i in range(len(results)):
+        result = results[i]
+        trial = (result.config or {})["trial"]
         row = {**trial, **(result.metrics or {}), "status": "error" if result.error else "done"}
         rows.append(row)
     rows.sort(key=lambda r: trial_key({a: r.get(a, "") for a in grid}))

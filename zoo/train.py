@@ -154,7 +154,7 @@ def build_argv(argv: list[str]) -> list[str]:
 
 def main(argv: list[str] | None = None) -> None:
     args = build_argv(sys.argv[1:] if argv is None else argv)
-    rl_zoo3.train.ExperimentManager = ASMPExperimentManager  # rl-zoo3's CLI, our manager
+    rl_zoo3.train.ExperimentManager = ASMPExperimentManager  # type: ignore[misc]  # rl-zoo3's CLI, our manager
     sys.argv = [sys.argv[0], *args]
     rl_zoo3.train.train()
 

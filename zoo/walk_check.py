@@ -16,7 +16,7 @@ from pathlib import Path
 
 import numpy as np
 from stable_baselines3.common.callbacks import BaseCallback
-from stable_baselines3.common.vec_env import VecNormalize
+from stable_baselines3.common.vec_env import VecEnv, VecNormalize
 
 from asmp_envs.agents import Actor
 from asmp_envs.envs.vector import Go1SB3VecEnv, batched_base
@@ -116,18 +116,19 @@ class WalkCheck(BaseCallback):
     def check(self) -> dict:
         train_env = self.training_env
         base = batched_base(train_env)
-        env = Go1SB3VecEnv(
+        env: VecEnv = Go1SB3VecEnv(
             num_envs=self.num_robots, seed=2_000_000, info_keys=(), command=(1.0, 0.0, 0.0),
             friction_range=(0.5, 3.0), world_seed=1000, episode_length_s=self.seconds,
             roughness_levels=base.config.roughness_levels,
         )  # fmt: skip
         est_env = find_estimator_env(train_env) if has_estimator_env(train_env) else None
         if est_env is not None:
-            env = EstimatorVecEnv(env, est_env.cfg, est_env.estimator)
+            env = EstimatorVecEnv(batched_base(env), est_env.cfg, est_env.estimator)
         norm = train_env if isinstance(train_env, VecNormalize) else None
         if norm is not None:
-            env = VecNormalize(env, training=False, norm_reward=False, clip_obs=norm.clip_obs)
-            env.obs_rms = norm.obs_rms
+            normalised = VecNormalize(env, training=False, norm_reward=False, clip_obs=norm.clip_obs)
+            normalised.obs_rms = norm.obs_rms
+            env = normalised
         result = evaluate_tracking(Actor(self.model), env, seconds=self.seconds, show_progress=False)
         env.close()
         row = {k: result[k] for k in ("mean_speed_error", "mean_xy_velocity_error", "falls", "survival", "num_robots")}

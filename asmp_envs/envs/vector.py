@@ -32,7 +32,7 @@ def _seeds(seed: int | Sequence[int] | None, n: int) -> list[int | None]:
         return [None] * n
     if isinstance(seed, (int, np.integer)):
         return [int(seed) + i for i in range(n)]
-    seeds = list(seed)
+    seeds: list[int | None] = [None if s is None else int(s) for s in seed]
     if len(seeds) != n:
         raise ValueError(f"expected {n} seeds, got {len(seeds)}")
     return seeds
@@ -143,7 +143,7 @@ class AutoresetModeAdapter(VectorWrapper):
         return getattr(self.env, name)
 
     def reset(self, *, seed: int | list[int] | None = None, options: dict | None = None):
-        obs, info = self.env.reset(seed=seed, options=options)
+        obs, info = self.env.reset(seed=seed, options=options)  # type: ignore[arg-type]  # a seed per robot too
         mask = (options or {}).get("reset_mask")
         if mask is None:
             self._ended[:] = False
@@ -238,7 +238,7 @@ class Go1SB3VecEnv(VecEnv):
         self.task.reset(np.array(plain, dtype=int))
         for i in ids:
             if self._options[i]:
-                self.task.reset([i], self._options[i])
+                self.task.reset([int(i)], self._options[i])
         self._reset_options()
         self.last_info = self.task.reset_info()
         return self.task.obs.copy()
@@ -274,16 +274,16 @@ class Go1SB3VecEnv(VecEnv):
 
     # VecEnv's attribute plumbing: this env is one object, so every index sees the same one.
     def get_attr(self, attr_name: str, indices=None) -> list[Any]:
-        return [getattr(self, attr_name)] * len(self._get_indices(indices))
+        return [getattr(self, attr_name)] * len(list(self._get_indices(indices)))
 
     def set_attr(self, attr_name: str, value: Any, indices=None) -> None:
         setattr(self, attr_name, value)
 
     def env_method(self, method_name: str, *args, indices=None, **kwargs) -> list[Any]:
-        return [getattr(self, method_name)(*args, **kwargs)] * len(self._get_indices(indices))
+        return [getattr(self, method_name)(*args, **kwargs)] * len(list(self._get_indices(indices)))
 
     def env_is_wrapped(self, wrapper_class: type[gym.Wrapper], indices=None) -> list[bool]:
-        return [False] * len(self._get_indices(indices))
+        return [False] * len(list(self._get_indices(indices)))
 
 
 def batched_base(env: VecEnv) -> Go1SB3VecEnv:

@@ -23,6 +23,7 @@ of its value (the squared form is negative, so it goes inside walk-these-ways' e
 from __future__ import annotations
 
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
@@ -68,7 +69,8 @@ class EstimationConfig:
     @classmethod
     def from_kwargs(cls, kwargs: dict) -> EstimationConfig:
         """From an env id's estimation kwargs (JSON lists allowed for ``targets``)."""
-        return cls(**{k: tuple(v) if k == "targets" else v for k, v in kwargs.items()})
+        given: dict[str, Any] = {k: tuple(v) if k == "targets" else v for k, v in kwargs.items()}
+        return cls(**given)
 
     @property
     def observes_estimate(self) -> bool:
@@ -163,13 +165,11 @@ class ConcurrentEstimation:
         self.cfg = cfg
         self.estimator = estimator
         self.num_envs = num_envs
-        self.history: np.ndarray | None = None
+        self.history = np.zeros((num_envs, cfg.history_length, OBS_DIM), np.float32)
         self.estimate = np.zeros((num_envs, len(OUTPUT_NAMES)))
 
     def reset(self, ids: np.ndarray, obs: np.ndarray) -> None:
         """Fill the history of robots ``ids`` with their first observation and estimate."""
-        if self.history is None:
-            self.history = np.zeros((self.num_envs, self.cfg.history_length, obs.shape[-1]), np.float32)
         self.history[ids] = obs[:, None, :]
         self.estimate[ids] = self.estimator.predict(self.history[ids])
 
@@ -253,8 +253,9 @@ class ConcurrentEstimation:
 
     def score(
         self, info: dict[str, np.ndarray], task_cfg, dt: float
-    ) -> tuple[np.ndarray, np.ndarray, dict[str, np.ndarray]]:
-        """Targets, the reward with the estimation term combined in, and the info additions."""
+    ) -> tuple[np.ndarray, np.ndarray | None, dict[str, np.ndarray]]:
+        """Targets, the reward with the estimation term combined in (None when the variant is not
+        rewarded), and the info additions."""
         target = targets_from_info(info)
         err_all = estimation_error(self.estimate, target, ESTIMATE_NAMES)
         err = estimation_error(self.estimate, target, self.cfg.targets or ("friction",))

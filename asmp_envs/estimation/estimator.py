@@ -44,6 +44,9 @@ def input_scale_vector() -> np.ndarray:
 class Estimator(nn.Module):
     """MLP: (N, H, 47) observation history -> (N, 7) normalised [ê (5), displacement (2)]."""
 
+    input_scale: torch.Tensor
+    target_scale: torch.Tensor
+
     def __init__(self, history_length: int = 30, hidden_sizes: tuple[int, ...] = (128, 64)):
         super().__init__()
         self.history_length = int(history_length)

@@ -78,7 +78,7 @@ def estimate_scores(
     rank correlation and the mean estimate per μ of ``frictions`` (default: those in ``mu``), of
     (prediction, target) pairs in physical units. The on-policy and the refit measures both score
     with it."""
-    part = losses(pred, target)
+    part: dict[str, Any] = dict(losses(pred, target))
     part["samples"] = int(len(pred))
     err = pred[:, :2] - target[:, :2]
     part["error_histogram"] = {

@@ -111,7 +111,8 @@ def refit(
                 count += len(hist)
         return total / max(count, 1)
 
-    best, best_state, curve = np.inf, None, []
+    best, curve = np.inf, []
+    best_state: dict[str, torch.Tensor] = {}
     bar = tqdm(range(max_epochs), desc="refit", leave=False, disable=not show_progress)
     for _ in bar:
         est.train()
@@ -149,8 +150,8 @@ def refit(
     ):
         if not rolls:
             continue
-        pred, target = predict_histories(est, Histories(rolls, history_length, split["test"], 1))
+        pred, targets = predict_histories(est, Histories(rolls, history_length, split["test"], 1))
         # on a constant-μ world the target μ is the robot's μ
-        mu = np.round(target[:, 0].astype(float), 4) if subset == "grid" else None
-        result[subset] = estimate_scores(pred, target, mu)
+        mu = np.round(targets[:, 0].astype(float), 4) if subset == "grid" else None
+        result[subset] = estimate_scores(pred, targets, mu)
     return result

@@ -103,7 +103,7 @@ def resensing_rollout(agent, world: ResensingWorld, show_progress: bool = True) 
         fell |= info["fell"] & on
         on &= ~dones
     env.close()
-    return {"mu": mu, "estimate": est, "alive": alive, "fell": fell, "dt": np.float64(task.dt)}
+    return {"mu": mu, "estimate": est, "alive": alive, "fell": fell, "dt": np.asarray(task.dt)}
 
 
 def resensing_metrics(data: dict[str, np.ndarray], world: ResensingWorld) -> dict[str, Any]:

@@ -147,4 +147,4 @@ def rollout(agent, grid: EvaluationGrid, roughness: float | None, show_progress:
     env.close()
     rough = np.full(n, np.nan) if roughness is None else np.full(n, roughness)
     robot_mu = mus.astype(float) if roughness is not None else np.full(n, np.nan)
-    return Rollout(name, robot_mu, rough, fell=fell, **out)
+    return Rollout(name, robot_mu, rough, fell=fell, **out)  # type: ignore[arg-type]  # out's keys are fields

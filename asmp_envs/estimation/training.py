@@ -85,8 +85,8 @@ class EstimatorTrainer:
         self.num_samples = 0
         self.last_stats: dict[str, float] = {}
         self.generator = torch.Generator().manual_seed(seed)
-        self._hist: torch.Tensor | None = None  # (capacity, H, D), a ring
-        self._target: torch.Tensor | None = None  # (capacity, 7)
+        self._hist = torch.zeros((0, 0, 0))  # (capacity, H, D), a ring; allocated by the first rollout
+        self._target = torch.zeros((0, len(OUTPUT_NAMES)))  # (capacity, 7)
         self._train = torch.zeros(0, dtype=torch.bool)  # valid and not held out
         self._held_mask = torch.zeros(0, dtype=torch.bool)  # valid and held out
         self._pos = 0  # next write position
@@ -114,8 +114,8 @@ class EstimatorTrainer:
     def _append_growing(self, history: np.ndarray, target: np.ndarray, invalid: np.ndarray) -> None:
         n = len(history)
         size = self._rollout_size
-        if self._hist is None or size + n > len(self._hist):
-            capacity = max(size + n, 2 * (len(self._hist) if self._hist is not None else 0))
+        if size + n > len(self._hist):
+            capacity = max(size + n, 2 * len(self._hist))
             self._allocate(capacity, history.shape[1:], keep=size)
         sl = slice(size, size + n)
         self._hist[sl] = torch.from_numpy(history)
@@ -140,7 +140,7 @@ class EstimatorTrainer:
         tgt = torch.zeros((capacity, len(OUTPUT_NAMES)), dtype=torch.float32)
         train = torch.zeros(capacity, dtype=torch.bool)
         held = torch.zeros(capacity, dtype=torch.bool)
-        if self._hist is not None and keep:
+        if keep:
             hist[:keep], tgt[:keep] = self._hist[:keep], self._target[:keep]
             train[:keep], held[:keep] = self._train[:keep], self._held_mask[:keep]
         self._hist, self._target, self._train, self._held_mask = hist, tgt, train, held
@@ -263,7 +263,7 @@ class EstimatorCallback(BaseCallback):
         verbose: int = 0,
     ) -> None:
         super().__init__(verbose)
-        self.trainer_kwargs = dict(
+        self.trainer_kwargs: dict[str, Any] = dict(
             learning_rate=learning_rate,
             updates_per_rollout=updates_per_rollout,
             batch_size=batch_size,
@@ -273,7 +273,7 @@ class EstimatorCallback(BaseCallback):
         self.save_freq = int(save_freq)
         self.save_path = save_path
         self.resume_from = resume_from
-        self.trainer: EstimatorTrainer | None = None
+        self.trainer: EstimatorTrainer  # made by _init_callback, when the env is known
         self._term_sums: dict[str, float] = {}
         self._term_count = 0
 

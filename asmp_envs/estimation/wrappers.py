@@ -62,9 +62,10 @@ class EstimatorVecEnv(VecEnvWrapper):
         if not isinstance(venv, Go1SB3VecEnv):
             raise TypeError(f"EstimatorVecEnv wraps a Go1SB3VecEnv, got {type(venv).__name__}")
         super().__init__(venv, observation_space=policy_observation_space(cfg))
+        self.base: Go1SB3VecEnv = venv
         self.cfg = cfg
         self.estimation = ConcurrentEstimation(venv.num_envs, cfg, estimator)
-        self.recorder = None
+        self.recorder: Any = None  # an EstimatorTrainer while one trains the estimator
 
     @property
     def estimator(self) -> Estimator:
@@ -72,12 +73,12 @@ class EstimatorVecEnv(VecEnvWrapper):
 
     @property
     def last_info(self) -> dict[str, np.ndarray]:
-        return self.venv.last_info
+        return self.base.last_info
 
     def reset(self) -> np.ndarray:
-        obs = self.venv.reset()
+        obs = self.base.reset()
         self.estimation.reset(np.arange(self.num_envs), obs)
-        return self.estimation.reset_obs(obs, self.venv.last_info)
+        return self.estimation.reset_obs(obs, self.base.last_info)
 
     def step_wait(self):
         obs, reward, dones, infos = self.venv.step_wait()

@@ -18,11 +18,13 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import Any
 
 import numpy as np
 
 from asmp_envs.extras import require
 
+numba: Any
 try:
     import numba
 except ImportError:  # pragma: no cover - the error names the extra
@@ -122,7 +124,7 @@ def _search_py(cost, start, goal, resolution, h_scale, offsets):  # pragma: no c
     return g[t], parent, expanded
 
 
-_search = numba.njit(cache=True, nogil=True)(_search_py) if numba is not None else None
+_search: Any = numba.njit(cache=True, nogil=True)(_search_py) if numba is not None else None
 
 
 @dataclass
@@ -185,11 +187,11 @@ def astar(cost: np.ndarray, start, goal, resolution: float = 1.0, heuristic: boo
     if not math.isfinite(total):
         raise ValueError(f"the goal {t} cannot be reached from the start {s}: impassable cells separate them")
     cols = cost.shape[1]
-    node, nodes = t[0] * cols + t[1], []
+    node, visited = t[0] * cols + t[1], []
     while node != -1:
-        nodes.append(node)
+        visited.append(node)
         node = parent[node]
-    nodes = np.array(nodes[::-1])
+    nodes = np.array(visited[::-1])
     return GridPath(np.stack([nodes // cols, nodes % cols], axis=1), float(total), int(expanded))
 
 
@@ -228,9 +230,9 @@ def dijkstra_reference(cost: np.ndarray, start, goal, resolution: float = 1.0) -
         src.append(idx[a][ok])
         dst.append(idx[b][ok])
         w.append(step * 0.5 * (cost[a][ok] + cost[b][ok]))
-    src, dst, w = np.concatenate(src), np.concatenate(dst), np.concatenate(w)
-    w = np.where(w == 0, 1e-300, w)  # csgraph drops explicit zeros; a zero-cost edge is still an edge
-    graph = coo_matrix((w, (src, dst)), shape=(rows * cols, rows * cols)).tocsr()
+    sources, targets, weights = np.concatenate(src), np.concatenate(dst), np.concatenate(w)
+    weights = np.where(weights == 0, 1e-300, weights)  # csgraph drops explicit zeros; a zero-cost edge stays
+    graph = coo_matrix((weights, (sources, targets)), shape=(rows * cols, rows * cols)).tocsr()
     s, t = _check_cell("start", start, cost), _check_cell("goal", goal, cost)
     dist = dijkstra(graph, indices=idx[s], min_only=True)
     return float(dist[idx[t]])

@@ -110,7 +110,7 @@ def classify(path_xy: np.ndarray) -> str:
     for name, cand in CANDIDATES.items():
         pts, _ = densify(cand, 0.25)
         dists[name] = float(np.mean(np.min(np.linalg.norm(path[:, None] - pts[None], axis=-1), axis=1)))
-    return min(dists, key=dists.get)
+    return min(dists, key=lambda name: dists[name])
 
 
 def run(
@@ -149,11 +149,11 @@ def run(
         "executions": {},
     }
     result["scene"]["length_ratio"] = result["scene"]["sidewalk_length_m"] / result["scene"]["shortcut_length_m"]
-    maps = {}
+    maps: dict[str, Any] = {}
     for label, model_path in (vision_models or {}).items():  # plans from the vision model's prediction
         probs, mu_pred, _ = load_model(model_path).predict(rgb)
         seen = np.isfinite(mu_image)
-        pred_plans = {}
+        pred_plans: dict[str, Any] = {}
         for task, cf in costs.items():
             plan = CostMap.from_distribution(probs[0], camera, grid, cf).plan(START, GOAL)
             pred_plans[task] = {
@@ -193,7 +193,7 @@ def run(
     for task in costs:
         times = {n: result["executions"][f"{task}/{n}"]["time_mean_s"] for n in CANDIDATES}
         done = {n: t for n, t in times.items() if t is not None}
-        result["plans"][task]["faster_when_walked"] = min(done, key=done.get) if done else None
+        result["plans"][task]["faster_when_walked"] = min(done, key=lambda n: done[n]) if done else None
     out.mkdir(parents=True, exist_ok=True)
     plot(rgb, camera, maps, result, out / "figure7.png")
     return result

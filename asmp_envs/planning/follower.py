@@ -163,7 +163,7 @@ def execute_path(
 
         renderer.close()
         video.parent.mkdir(parents=True, exist_ok=True)
-        imageio.mimwrite(video, frames, fps=int(round(1 / (5 * task.dt))), macro_block_size=8)
+        imageio.mimwrite(video, list(frames), fps=int(round(1 / (5 * task.dt))), macro_block_size=8)
     return Execution(times, fell, dev_sum / np.maximum(count, 1), dev_max, [np.array(tr) for tr in traj])
 
 

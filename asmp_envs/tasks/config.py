@@ -147,9 +147,10 @@ class TaskConfig:
         self.command_vy_range = _pair("command_vy_range", self.command_vy_range)
         self.command_yaw_range = _pair("command_yaw_range", self.command_yaw_range)
         if self.command is not None:
-            self.command = tuple(float(c) for c in self.command)
-            if len(self.command) != 3 or not all(math.isfinite(c) for c in self.command):
+            command = tuple(float(c) for c in self.command)
+            if len(command) != 3 or not all(math.isfinite(c) for c in command):
                 raise ValueError(f"command must be 3 finite numbers (vx, vy, yaw rate), got {self.command}")
+            self.command = (command[0], command[1], command[2])
         self.added_mass_range = _pair("added_mass_range", self.added_mass_range, -3.0, 20.0)
         self.motor_strength_range = _pair("motor_strength_range", self.motor_strength_range, 0.1, 3.0)
         self.payload_mass = float(self.payload_mass)

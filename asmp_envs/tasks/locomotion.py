@@ -93,7 +93,9 @@ def combine_rewards(scaled: dict[str, np.ndarray], combination: str, sigma: floa
     ``sum``: the plain sum; ``clip``: the sum floored at zero.
     """
     values = list(scaled.values())
-    total = sum(values)
+    total = np.asarray(values[0], dtype=float).copy() if values else np.zeros(0)
+    for v in values[1:]:  # summed in order, as sum() would: bit for bit the same totals
+        total = total + v
     if combination == "sum":
         return total
     if combination == "clip":
@@ -220,11 +222,11 @@ class Go1TerrainTask:
         b.forward()
 
     # ------------------------------------------------------------------ reset
-    def seed(self, ids: np.ndarray, rngs: list[np.random.Generator]) -> None:
+    def seed(self, ids: np.ndarray | list[int], rngs: list[np.random.Generator]) -> None:
         for i, rng in zip(ids, rngs, strict=True):
             self.rngs[int(i)] = rng
 
-    def reset(self, ids: np.ndarray | None = None, options: dict | None = None) -> None:
+    def reset(self, ids: np.ndarray | list[int] | None = None, options: dict | None = None) -> None:
         """Reset robots ``ids`` (all by default) with their own generators.
 
         ``options`` (applied to every robot in ``ids``): ``tile_friction`` a grid of μ per tile;
@@ -240,7 +242,7 @@ class Go1TerrainTask:
             raise ValueError(f"unknown reset options {sorted(set(options) - known)}; known: {sorted(known)}")
         friction_override = self._friction_option(options)
         self.batch.reset(ids, stage=mujoco.mjtStage.mjSTAGE_NONE)
-        for i in ids:  # each robot draws from its own generator, always in this order
+        for i in (int(k) for k in ids):  # each robot draws from its own generator, always in this order
             rng = self.rngs[i]
             self.tile_friction[i] = self._sample_friction(rng, friction_override)
             xy, yaw = self._sample_spawn(rng, options)

@@ -214,7 +214,7 @@ def collect(
     steps = int(round(episode_s / task.dt))
     frames_per_episode = steps // every
     episodes = max(1, math.ceil(minutes * 60 * fps / (robots * frames_per_episode)))
-    manifest = {
+    manifest: dict[str, Any] = {
         "format": FORMAT, "camera": camera, "fps": fps, "dt": task.dt, "agent": str(getattr(agent, "model_path", "")),
         "world": {"layout": layout, "tile_size": tile_size, "types": list(types), "world_seed": world_seed},
         "estimator_history_s": agent.estimation.history_length * task.dt if agent.estimation else None,
@@ -227,8 +227,12 @@ def collect(
         base.set_options([{}] * robots)
         obs = env.reset()
         schedule = CommandSchedule(robots, task.world.extent, task.dt, seed=seed * 1000 + episode)
-        rec = {k: [] for k in ("true_xy", "true_yaw", "trunk_z", "est_xy", "est_yaw", "estimate", "alive")}
-        frames = {k: [[] for _ in ids] for k in ("rgb", "seg", "cam_pos", "cam_rot", "frame_step")}
+        rec: dict[str, list] = {
+            k: [] for k in ("true_xy", "true_yaw", "trunk_z", "est_xy", "est_yaw", "estimate", "alive")
+        }
+        frames: dict[str, list[list]] = {
+            k: [[] for _ in ids] for k in ("rgb", "seg", "cam_pos", "cam_rot", "frame_step")
+        }
         est_xy = task.qpos[:, 0:2].copy()
         yaw = heading(task.qpos[:, 3:7])
         alive = np.ones(robots, dtype=bool)

@@ -51,7 +51,7 @@ def write_shard(root: Path, manifest: dict[str, Any], arrays: dict[str, np.ndarr
         raise ValueError(f"a shard needs {sorted(missing)}")
     name = f"shard_{len(manifest['shards']):05d}.npz"
     tmp = root / (name + ".tmp.npz")
-    np.savez_compressed(tmp, **{k: arrays[k] for k in SHARD_KEYS})
+    np.savez_compressed(tmp, **{k: arrays[k] for k in SHARD_KEYS})  # type: ignore[arg-type]  # numpy's stub
     os.replace(tmp, root / name)
     manifest["shards"].append(
         {"file": name, "frames": int(len(arrays["frame_step"])), "steps": int(len(arrays["alive"]))}

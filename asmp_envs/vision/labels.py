@@ -83,7 +83,7 @@ def frame_labels(
     camera = camera_from_dict(camera_spec, shard["cam_pos"][f].astype(float), shard["cam_rot"][f].astype(float))
     h, w = camera_spec["height"], camera_spec["width"]
     index = np.full((h, w), -1, np.int32)  # which footprint quad painted each pixel
-    quads: list[tuple[np.ndarray, int]] = []
+    quads: list[tuple[np.ndarray, int, np.ndarray]] = []  # (centre, step, corners)
     for direction in (1, -1):
         pts, steps = _path_samples(path, t, direction, near, far, spacing, last)
         for a, b, step in zip(pts[:-1], pts[1:], steps[:-1], strict=True):

@@ -44,7 +44,8 @@ class ConvBackbone(nn.Module):
             fan_in = conv.in_channels * 9
             with torch.no_grad():
                 conv.weight.copy_(torch.randn(conv.weight.shape, generator=gen) * (2.0 / fan_in) ** 0.5)
-                conv.bias.zero_()
+                if conv.bias is not None:
+                    conv.bias.zero_()
 
     def forward(self, x: torch.Tensor) -> torch.Tensor:
         f1 = F.relu(self.c1(x))
@@ -113,6 +114,9 @@ def mu_to_bin(mu: np.ndarray) -> np.ndarray:
 class FrictionHead(nn.Module):
     """Standardise features (fixed statistics of the training set), then Linear(C, 20)."""
 
+    mean: torch.Tensor
+    std: torch.Tensor
+
     def __init__(self, channels: int) -> None:
         super().__init__()
         self.register_buffer("mean", torch.zeros(channels))
@@ -159,6 +163,8 @@ def train_head(
 class FrictionModel(nn.Module):
     """Backbone + head: full-image μ (expectation over bins) and its spread."""
 
+    centers: torch.Tensor
+
     def __init__(self, backbone: nn.Module, head: FrictionHead) -> None:
         super().__init__()
         self.backbone, self.head = backbone.eval(), head.eval()
@@ -193,6 +199,7 @@ def load_model(path: str | Path) -> FrictionModel:
         raise FileNotFoundError(f"no friction model {path}")
     saved = safe_torch_load(path)
     name = saved["backbone"]
+    backbone: nn.Module
     if name == "conv":
         backbone = ConvBackbone(saved["seed"])
     else:
