@@ -45,14 +45,29 @@ def test_the_plan_branches_every_variant_from_its_seeds_base():
                          "nose_base_s0", "nose_s0"]  # fmt: skip
     for t in runs:
         assert asmp_paper.CRITIC in t.env_kwargs
+        assert f"--walk-checks {asmp_paper.CHECK_EVERY}" in " ".join(t.command())
         if "_base_" in t.name:
             assert t.warm_start is None and t.steps == asmp_paper.BASE_STEPS
             continue
-        base = "nose_base" if t.name.startswith("nose") else "passive_base"
-        assert t.warm_start.endswith(f"{base}_s{t.seed}") and t.partner == f"passive_s{t.seed}"
         assert "friction_source:'robot'" in t.env_kwargs
         assert any(k.startswith("reward_scale") for k in t.env_kwargs) == t.name.startswith("active")
-        assert f"--walk-checks {asmp_paper.CHECK_EVERY}" in " ".join(t.command())
+        stage = asmp_paper.stage_of(t)
+        if stage == "branch":
+            base = "nose_base" if t.name.startswith("nose") else "passive_base"
+            assert t.warm_start.endswith(f"{base}_s{t.seed}") and t.partner == f"passive_s{t.seed}"
+            assert t.stage is None
+            continue
+        # a stage starts from the stage before it (or the branch) and is compared with Passive-SE's same stage
+        variant = asmp_paper._variant(t)
+        assert variant in asmp_paper.STAGED and t.partner == f"passive_{stage}_s{t.seed}"
+        tags = [tag for tag, *_ in asmp_paper.STAGES]
+        before = f"{variant}_s{t.seed}" if stage == tags[0] else f"{variant}_{tags[tags.index(stage) - 1]}_s{t.seed}"
+        assert asmp_paper.base_of(t, runs).name == before
+        assert t.stage == dict((tag, zoo_stage) for tag, zoo_stage, _ in asmp_paper.STAGES)[stage]
+        assert f"--stage {t.stage}" in " ".join(t.command())
+    staged = [t for t in runs if asmp_paper.stage_of(t) != "branch"]
+    assert len(staged) == 2 * len(asmp_paper.STAGED) * len(asmp_paper.STAGES)  # every staged variant, both seeds
+    assert not any(t.name.startswith("nose") for t in staged)  # No-SE's policy never reads the estimate
 
 
 @pytest.fixture(scope="module")
@@ -78,7 +93,7 @@ def test_every_finished_run_is_kept_with_what_loading_needs(tiny):
             continue
         assert (folder / f"{t.env}.zip").is_file() and (folder / t.env / "vecnormalize.pkl").is_file()
         assert json.loads((folder / "warm_start.json").read_text())["source_timesteps"] >= 1024
-        est = torch.load(folder / "estimator.pt", weights_only=False)
+        est = torch.load(folder / "estimator.pt", weights_only=True)
         assert est["optimizer"] is None and est["state_dict"]
         assert load_agent(folder).env_id == t.env  # a run folder as zoo's commands take it
         with zipfile.ZipFile(folder / f"{t.env}.zip") as z:  # the training envs' last observations left out

@@ -315,3 +315,42 @@ def test_estimator_callback_without_a_run_folder_writes_nothing_into_the_current
     assert list(tmp_path.iterdir()) == []
     model.learn(64, callback=EstimatorCallback(updates_per_rollout=2, batch_size=16, save_path=str(tmp_path / "run")))
     assert (tmp_path / "run" / "estimator.pt").is_file()
+
+
+class _Payload:
+    """What a malicious checkpoint could carry: unpickling it would call os.system."""
+
+    def __reduce__(self):
+        import os
+
+        return (os.system, ("echo owned > /dev/null",))
+
+
+def test_a_checkpoint_carrying_an_object_is_refused_not_unpickled(tmp_path):
+    from asmp_envs.estimation.estimator import Estimator, load_checkpoint, save_checkpoint
+    from asmp_envs.vision.model import load_model
+
+    est = Estimator(30)
+    save_checkpoint(tmp_path / "ok.pt", est, "active", ("friction",))
+    assert load_checkpoint(tmp_path / "ok.pt")["metadata"]["variant"] == "active"  # plain data loads
+    bad = {"metadata": {"variant": "active", "note": _Payload()}, "state_dict": est.state_dict(), "optimizer": None}
+    torch.save(bad, tmp_path / "bad.pt")
+    with pytest.raises(ValueError, match="refusing to unpickle"):
+        load_checkpoint(tmp_path / "bad.pt")
+    torch.save({"backbone": "conv", "seed": 0, "channels": 3, "head": {}, "note": _Payload()}, tmp_path / "model.pt")
+    with pytest.raises(ValueError, match="refusing to unpickle"):
+        load_model(tmp_path / "model.pt")
+
+
+def test_run_configs_load_with_a_safe_loader_that_knows_rl_zoo3s_ordered_dict(tmp_path):
+    from asmp_envs.agents import _load_yaml
+
+    good = tmp_path / "config.yml"
+    good.write_text(
+        "!!python/object/apply:collections.OrderedDict\n- - - n_steps\n    - 21\n  - - policy\n    - MlpPolicy\n"
+    )
+    assert _load_yaml(good) == {"n_steps": 21, "policy": "MlpPolicy"}
+    bad = tmp_path / "bad.yml"
+    bad.write_text("!!python/object/apply:os.system\n- echo owned\n")
+    with pytest.raises(ValueError, match="refusing a YAML tag"):
+        _load_yaml(bad)

@@ -55,7 +55,7 @@ def test_active_run_folder(active_run):
         steps = ckpt.stem.split("_")[2]
         assert (active_run / f"estimator_{steps}_steps.pt").is_file()
         assert (active_run / f"rl_model_vecnormalize_{steps}_steps.pkl").is_file()
-    ckpt = torch.load(active_run / "estimator.pt", weights_only=False)
+    ckpt = torch.load(active_run / "estimator.pt", weights_only=True)
     assert ckpt["metadata"]["variant"] == "active" and ckpt["extra"]["num_updates"] > 0
 
 
@@ -95,7 +95,7 @@ def test_continue_training_restores_steps_estimator_and_optimizer(active_run, tm
 
     ckpt = sorted(active_run.glob("rl_model_*_steps.zip"), key=lambda p: int(p.stem.split("_")[2]))[-1]
     steps = int(ckpt.stem.split("_")[2])
-    old = torch.load(active_run / f"estimator_{steps}_steps.pt", weights_only=False)
+    old = torch.load(active_run / f"estimator_{steps}_steps.pt", weights_only=True)
     new_run = train(
         tmp_path, "ASMP-Go1-Active-v0", steps=1024, extra=["-i", str(ckpt), "-tb", "runs", "--save-freq", "512"]
     )
@@ -106,7 +106,7 @@ def test_continue_training_restores_steps_estimator_and_optimizer(active_run, tm
     for saved in [new_run / "ASMP-Go1-Active-v0.zip", *new_run.glob("rl_model_*_steps.zip")]:
         data, _, _ = load_from_zip_file(saved)
         assert "learn" not in data  # nothing of the resume machinery is pickled into a checkpoint
-    new = torch.load(new_run / "estimator.pt", weights_only=False)
+    new = torch.load(new_run / "estimator.pt", weights_only=True)
     assert new["extra"]["num_updates"] > old["extra"]["num_updates"]
     assert new["extra"]["num_samples"] > old["extra"]["num_samples"]
     adam_old = old["optimizer"]["state"][0]["step"]
@@ -136,10 +136,22 @@ def test_resume_skips_a_checkpoint_left_half_written_by_a_kill(active_run, tmp_p
 
 @pytest.mark.slow
 def test_resume_flag_continues_from_the_last_checkpoint(active_run, tmp_path):
+    from stable_baselines3 import PPO
+
+    from asmp_envs.checkpoints import latest_checkpoint
+
+    ckpt = latest_checkpoint(active_run)
+    steps = int(ckpt.stem.split("_")[2])
+    old = torch.load(active_run / f"estimator_{steps}_steps.pt", weights_only=True)
     proc = run(
         ["--resume", str(active_run), "-n", "512", "-f", str(tmp_path / "logs"), "--eval-freq", "-1", *TINY], tmp_path
     )
-    assert "Resuming from" in proc.stdout
+    assert f"Resuming from {ckpt}" in proc.stdout
+    (new_run,) = (tmp_path / "logs" / "ppo").glob("ASMP-Go1-Active-v0_*")
+    assert PPO.load(new_run / "ASMP-Go1-Active-v0.zip").num_timesteps >= steps + 512  # the checkpoint's count, on
+    new = torch.load(new_run / "estimator.pt", weights_only=True)
+    assert new["extra"]["num_updates"] > old["extra"]["num_updates"]  # the checkpoint's estimator, trained on
+    assert float(new["optimizer"]["state"][0]["step"]) > float(old["optimizer"]["state"][0]["step"])
 
 
 @pytest.mark.slow
@@ -169,8 +181,8 @@ def test_warm_start_takes_policy_normalisation_and_estimator_of_another_variant(
     for (k, a), b in zip(src.policy.state_dict().items(), new.policy.state_dict().values(), strict=True):
         torch.testing.assert_close(a, b, rtol=0, atol=0, msg=k)
     assert new.num_timesteps < src.num_timesteps  # a new run: its own step count
-    src_est = torch.load(active_run / "estimator.pt", weights_only=False)
-    new_est = torch.load(new_run / "estimator.pt", weights_only=False)
+    src_est = torch.load(active_run / "estimator.pt", weights_only=True)
+    new_est = torch.load(new_run / "estimator.pt", weights_only=True)
     assert new_est["metadata"]["variant"] == "passive"
     for k, v in src_est["state_dict"].items():
         torch.testing.assert_close(v, new_est["state_dict"][k], rtol=0, atol=0, msg=k)
@@ -332,10 +344,20 @@ def test_other_algorithms_train_on_the_batched_env_and_load(algo, tmp_path):
     agent = load_agent(run_dir)
     env = agent.make_env(3, seed=0, tile_rows=6, tile_cols=6)
     actor, obs = Actor(agent.model), env.reset()
+    observations, actions = [], []
     for _ in range(3):
-        obs, _, dones, _ = env.step(actor(obs))
+        observations.append(obs)
+        actions.append(actor(obs))
+        obs, _, dones, _ = env.step(actions[-1])
         actor.episodes_ended(dones)
     env.close()
+    # saved and loaded again, the agent acts as it did before saving, on the same observations
+    agent.model.save(run_dir / "resaved.zip")
+    again = load_agent(run_dir, "resaved.zip")
+    twin = Actor(again.model)
+    for o, a in zip(observations, actions, strict=True):
+        np.testing.assert_allclose(twin(o), a, atol=1e-6)
+    assert again.model.num_timesteps == agent.model.num_timesteps >= 512
 
 
 @pytest.mark.slow
