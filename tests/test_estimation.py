@@ -100,6 +100,7 @@ def _collect(env: EstimatorVecEnv, steps: int, seed: int, frictions: np.ndarray)
         env.step(np.clip(a + 0.1 * rng.normal(size=a.shape), -1, 1))
 
 
+@pytest.mark.slow
 def test_briefly_trained_estimator_beats_a_constant_on_heldout_friction():
     torch.manual_seed(0)
     n = 48

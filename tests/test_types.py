@@ -11,6 +11,7 @@ from tests.conftest import ROOT
 pytest.importorskip("mypy")
 
 
+@pytest.mark.slow
 def test_mypy_finds_no_errors_in_the_package():
     proc = subprocess.run([sys.executable, "-m", "mypy", "--no-incremental"], cwd=ROOT, capture_output=True,
                           text=True, timeout=900)  # fmt: skip

@@ -95,6 +95,7 @@ def test_bad_data_gives_errors_that_name_the_file(dataset, tmp_path):
         TraversalDataset(tmp_path)
 
 
+@pytest.mark.slow
 def test_an_interrupted_collection_keeps_the_shards_it_wrote(agent, tmp_path, monkeypatch):
     from asmp_envs.vision import collect as collect_module
 
@@ -186,6 +187,7 @@ def test_the_head_learns_bins_and_the_model_reports_mean_and_spread():
         train_head(colour, type_mu[kind][:10])
 
 
+@pytest.mark.slow
 def test_vision_evaluation_runs_end_to_end_at_a_tiny_size(dataset, tmp_path):
     from asmp_envs.vision import evaluate
 
@@ -202,6 +204,7 @@ def test_vision_evaluation_runs_end_to_end_at_a_tiny_size(dataset, tmp_path):
     assert result["inference_images_per_s_320x240"] > 0
 
 
+@pytest.mark.slow
 def test_pretraining_without_labels_lowers_its_loss_and_the_evaluation_uses_the_file(dataset, tmp_path):
     from asmp_envs.vision import evaluate
     from asmp_envs.vision.model import ConvBackbone, load_backbone, load_model
