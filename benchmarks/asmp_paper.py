@@ -5,8 +5,10 @@
     python benchmarks/asmp_paper.py figures             # figure5.png, figure8.md / paper.json from what finished
     python benchmarks/asmp_paper.py agents              # the median seed of every variant into trained_agents/
     python benchmarks/asmp_paper.py list                # every run and its command
+    python benchmarks/asmp_paper.py run --seeds 1 0 --staged passive active   # seeds in this order, two staged
 
-The committed recipe (``benchmarks/results/asmp/recipe/README.md``): a base run trained from
+The schedule is data, ``benchmarks/trials/paper.yml``; ``zoo.experiments`` trains, scores and keeps
+its runs. The committed recipe (``benchmarks/results/asmp/recipe/README.md``): a base run trained from
 scratch with the paper's reward on tiles for ``BASE_STEPS``, then every variant trained
 ``BRANCH_STEPS`` more from it with one μ per robot and episode (``friction_source='robot'``),
 the Active variants with estimation-reward weight ``ESTIMATION_WEIGHT``, every run with the
@@ -15,8 +17,10 @@ Active-Roughness and Active-Joint all branch from the same Passive-SE base of th
 variants differ only by the reward, so the comparison is of the reward); No-SE, whose policy does
 not see the estimate, has its own base. Every run checks itself on held-out robots every
 ``CHECK_EVERY`` env steps (``zoo.train --walk-checks``: Figure 5's curves), and every branch is
-scored by ``zoo.evaluate_estimation`` (Figure 5's histograms, Figure 8's table). One seed is
-two bases and five branches: about 45M env steps, 2 h on this 2-core machine.
+scored by ``zoo.evaluate_estimation`` (Figure 5's histograms, Figure 8's table). Then the staged
+variants' branches go through ``STAGES`` (``zoo.train --stage``), both partners alike, and the
+tables, figures and agents use each variant's last stage. One seed is two bases and five branches,
+about 45M env steps (2 h on a 2-core CPU), and 16M more for the stages of four variants.
 
 Resumable at every level: a finished run is not trained again, an interrupted one goes on from its
 newest checkpoint, an evaluation file is reused; what finished stays whatever fails later. The log
@@ -31,57 +35,48 @@ from __future__ import annotations
 
 import argparse
 import json
-import os
 import shlex
-import shutil
-import subprocess
-import sys
-import zipfile
-from dataclasses import replace
 from pathlib import Path
 
 import numpy as np
+import yaml
 
 from asmp_envs.commands import shown_path
+from zoo.experiments import (
+    ROOT,
+    Trial,
+    base_of,
+    branches,
+    chain_steps,
+    is_base,
+    is_kept,
+    kept,
+    link_loading_files,
+    package_agent,
+    resolved,
+    run,
+)
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from asmp_recipe import ROBOT_MU, ROOT, Trial, evaluate, train  # noqa: E402
-
-OUT = ROOT / "benchmarks" / "results" / "asmp" / "paper"
-LOGS = Path("logs/paper")
-AGENTS = ROOT / "trained_agents"
-SEEDS = (0, 1, 2)
-BASE_STEPS = 10_000_000
-BRANCH_STEPS = 5_000_000
-CHECK_EVERY = 1_000_000
-ESTIMATION_WEIGHT = -3.0  # the recipe's best trial: active_critic_robot_w3
-CRITIC = "privileged_critic:True"  # every run's critic sees the privileged terrain (the recipe's best trials)
-# The staged schedule after each branch (RMA / A-RMA; zoo.train --stage), for both partners alike:
-# (i) the policy frozen while the estimator catches up with itself in the loop, then (ii) the estimator
-# frozen while the policy fine-tunes against it. No-SE's policy never reads the estimate: not staged.
-STAGES = (("estfit", "estimator", 1_000_000), ("staged", "policy", 3_000_000))  # (tag, zoo stage, env steps)
-STAGED = ("passive", "active", "active_roughness", "active_joint")
-STAGE_SCORED_SEEDS: tuple[int, ...] = ()  # seeds whose intermediate stage is scored too (~4 min each); its
-# walk checks (the estimate's error on held-out robots every 1M steps) measure it on every seed
-
-VARIANTS = {  # label -> env id
-    "nose": "ASMP-Go1-NoSE-v0",
-    "passive": "ASMP-Go1-Passive-v0",
-    "active": "ASMP-Go1-Active-v0",
-    "active_roughness": "ASMP-Go1-ActiveRoughness-v0",
-    "active_joint": "ASMP-Go1-ActiveJoint-v0",
-}
+SCHEDULE_FILE = ROOT / "benchmarks" / "trials" / "paper.yml"
+SCHEDULE = yaml.safe_load(SCHEDULE_FILE.read_text())  # the queue as data; its comments say why
+OUT = ROOT / SCHEDULE["out"]
+LOGS = Path(SCHEDULE["logs"])
+AGENTS = ROOT / SCHEDULE["agents"]
+SEEDS = tuple(SCHEDULE["seeds"])
+BASE_STEPS = int(SCHEDULE["base_steps"])
+BRANCH_STEPS = int(SCHEDULE["branch_steps"])
+CHECK_EVERY = int(SCHEDULE["check_every"])
+ESTIMATION_WEIGHT = float(SCHEDULE["estimation_weight"])
+CRITIC, *_ = SCHEDULE["env_kwargs"]
+ROBOT_MU, *_ = SCHEDULE["branch_env_kwargs"]
+STAGES = tuple((s["tag"], s["stage"], int(s["steps"])) for s in SCHEDULE["stages"])  # (tag, zoo stage, env steps)
+STAGED = tuple(SCHEDULE["staged"])  # No-SE's policy never reads the estimate: not staged
+STAGE_SCORED_SEEDS = tuple(SCHEDULE["stage_scored_seeds"])
+VARIANTS = dict(SCHEDULE["variants"])  # label -> env id
 FIGURE5 = ("nose", "passive", "active")
 FIGURE8 = ("passive", "active", "active_roughness", "active_joint")
-# Figure 8's table in the paper: Passive, Friction, Roughness, Joint Fr.+Ro.
-PAPER_FIGURE8 = {
-    "passive": {"friction_loss": 1.00, "roughness_loss": 1.00, "torque_penalty": -0.34},
-    "active": {"friction_loss": 0.47, "roughness_loss": 1.06, "torque_penalty": -0.87},
-    "active_roughness": {"friction_loss": 0.99, "roughness_loss": 0.72, "torque_penalty": -0.84},
-    "active_joint": {"friction_loss": 0.49, "roughness_loss": 0.80, "torque_penalty": -1.18},
-}
-# The loss a variant is meant to improve (the median seed is chosen by it).
-MAIN_LOSS = {"active_roughness": "roughness_loss"}
+PAPER_FIGURE8 = SCHEDULE["paper_figure8"]
+MAIN_LOSS = dict(SCHEDULE["main_loss"])  # the loss a variant is meant to improve (the median seed is chosen by it)
 
 
 def plan(
@@ -165,106 +160,6 @@ def stage_of(trial: Trial) -> str:
     return next((tag for tag, *_ in STAGES if rest.endswith(f"_{tag}")), "branch")
 
 
-def branches(runs: list[Trial]) -> list[Trial]:
-    return [t for t in runs if "_base_" not in t.name]
-
-
-def base_of(trial: Trial, runs: list[Trial]) -> Trial | None:
-    """The run a branch or stage warm-starts from (named by its log folder, or once resolved the
-    folder it starts from)."""
-    return next((b for b in runs if b is not trial and trial.warm_start in _start_folders(b)), None)
-
-
-def _start_folders(source: Trial) -> tuple[str, ...]:
-    return (str(source.log_folder), str(source.run_dir), str(kept(source)))
-
-
-def resolved(trial: Trial, runs: list[Trial]) -> Trial:
-    """A run with its warm start pointed at its source's newest run folder (a resumed base
-    finishes in ``<env>_2``, ...), or for a kept branch at its kept folder (the log folders may
-    not outlive a session; a base is not kept with its model)."""
-    source = base_of(trial, runs)
-    if source is None:
-        return trial
-    folder = shown_path(kept(source)) if "_base_" not in source.name and is_kept(source) else source.run_dir
-    return replace(trial, warm_start=str(folder))
-
-
-def kept(trial: Trial) -> Path:
-    """Where a finished run is kept (committed): ``<out>/runs/<name>/ppo/<env>_1/``, a run folder
-    that ``load_agent``, ``zoo.evaluate`` and ``zoo.train --warm-start`` take as it is."""
-    return trial.out / "runs" / trial.name / "ppo" / f"{trial.env}_1"
-
-
-def is_kept(trial: Trial) -> bool:
-    folder = kept(trial)
-    if "_base_" in trial.name:
-        return (folder / "walk_checks.json").is_file()
-    scored = not trial.scored or (trial.out / "estimation" / f"{trial.name}.json").is_file()
-    return (folder / f"{trial.env}.zip").is_file() and scored
-
-
-def keep(trial: Trial) -> Path:
-    """Copy what the figures and the agents need from the run's log folders into ``kept(trial)``."""
-    import torch
-
-    from asmp_envs.estimation.estimator import load_checkpoint
-
-    src, folder = trial.run_dir, kept(trial)
-    folder.mkdir(parents=True, exist_ok=True)
-    first = src.parent / f"{trial.env}_1"  # a resumed run's first folder holds warm_start.json
-    for f in (src / "walk_checks.json", first / "warm_start.json"):
-        if f.is_file():
-            shutil.copy2(f, folder / f.name)
-    if "_base_" in trial.name:  # a base is needed again only by its branches, which are kept themselves
-        return folder
-    (folder / trial.env).mkdir(exist_ok=True)
-    copy_run_settings(src, folder, trial.env)
-    ckpt = load_checkpoint(src / "estimator.pt")
-    torch.save(dict(ckpt, optimizer=None), folder / "estimator.pt")  # the optimiser state is 2/3 of the file
-    slim_model(src / f"{trial.env}.zip", folder / f"{trial.env}.zip")  # last: its presence marks the run kept
-    return folder
-
-
-def copy_run_settings(src: Path, folder: Path, env: str) -> None:
-    """A run folder's ``<env>/`` files that loading needs: normalisation and the zoo's config."""
-    for name in ("vecnormalize.pkl", "config.yml", "args.yml"):
-        if (src / env / name).is_file():
-            shutil.copy2(src / env / name, folder / env)
-
-
-def slim_model(src: Path, dest: Path) -> None:
-    """An SB3 model zip without the last observations of every training env (``_last_obs``,
-    ``_last_original_obs``: two thirds of the file at 1024 robots; a new ``learn`` resets the env
-    and sets them again), deflated."""
-    with zipfile.ZipFile(src) as zin, zipfile.ZipFile(dest.with_suffix(".tmp"), "w", zipfile.ZIP_DEFLATED) as zout:
-        for item in zin.infolist():
-            payload = zin.read(item.filename)
-            if item.filename == "data":
-                data = json.loads(payload)
-                for key in ("_last_obs", "_last_original_obs"):
-                    data.pop(key, None)
-                payload = json.dumps(data, indent=4).encode()
-            zout.writestr(item.filename, payload)
-    dest.with_suffix(".tmp").replace(dest)
-
-
-def run(runs: list[Trial], eval_args: tuple[str, ...] = ()) -> None:
-    for t in runs:
-        t = resolved(t, runs)
-        if is_kept(t) and ("_base_" not in t.name or all(is_kept(b) for b in branches_of(t, runs))):
-            print(f"{t.name}: kept in {kept(t)}")
-            continue
-        train(t)
-        if "_base_" not in t.name and t.scored:
-            evaluate(t, extra=eval_args)
-        keep(t)
-
-
-def branches_of(base: Trial, runs: list[Trial]) -> list[Trial]:
-    return [t for t in runs if base_of(t, runs) == base]
-
-
 def _variant(trial: Trial) -> str:
     rest = trial.name.rsplit("_s", 1)[0]
     stage = stage_of(trial)
@@ -285,18 +180,12 @@ def curve(trial: Trial, runs: list[Trial]) -> list[dict]:
     """The branch's checks after its base's, on the steps of the whole schedule (from the kept runs)."""
     folder = kept(trial)
     base = base_of(trial, runs)
-    own = "base" if "_base_" in trial.name else stage_of(trial)
+    own = "base" if is_base(trial) else stage_of(trial)
     if base is None:
         return [dict(r, stage=own) for r in _checks(folder)]
     before = curve(base, runs)
     offset = chain_steps(base, runs)
     return before + [dict(r, stage=own, timesteps=r["timesteps"] + offset) for r in _checks(folder)]
-
-
-def chain_steps(trial: Trial, runs: list[Trial]) -> int:
-    """Env steps of the whole schedule up to the end of ``trial`` (its sources' and its own)."""
-    source = base_of(trial, runs)
-    return trial.steps + (chain_steps(source, runs) if source is not None else 0)
 
 
 def interval(values) -> tuple[float, float, float]:
@@ -449,42 +338,6 @@ def figures(runs: list[Trial], out: Path = OUT) -> dict:
     plot_figure5(summary, out / "figure5.png")
     print(tables)
     return summary
-
-
-def loading_files(env: str) -> list[str]:
-    """What loading a run folder needs, relative to it."""
-    return [f"{env}.zip", "estimator.pt", *(f"{env}/{name}" for name in ("vecnormalize.pkl", "config.yml", "args.yml"))]
-
-
-def link_loading_files(src: Path, folder: Path, env: str) -> None:
-    """``folder``'s loading files as relative symbolic links to the kept run ``src``: the repository
-    holds one copy of each (git stores the links; every loader follows them)."""
-    for rel in loading_files(env):
-        target, link = src / rel, folder / rel
-        if not target.is_file():
-            continue
-        link.parent.mkdir(parents=True, exist_ok=True)
-        if link.is_symlink() or link.exists():
-            link.unlink()
-        link.symlink_to(os.path.relpath(target, link.parent))
-
-
-def package_agent(trial: Trial, dest: Path, quick: bool = False) -> Path:
-    """Link what loading needs (model, normalisation, estimator, config) to the kept run, then
-    evaluate it (``zoo.evaluate``: JSON + PNG) and record an MP4 (``zoo.enjoy``) into it."""
-    src = kept(trial)
-    folder = dest / "ppo" / f"{trial.env}_1"
-    if folder.exists():
-        shutil.rmtree(folder)
-    (folder / trial.env).mkdir(parents=True)
-    link_loading_files(src, folder, trial.env)
-    (folder / trial.env / "command.txt").write_text("python " + shlex.join(trial.command()) + "\n")
-    size = ["--num-envs", "4", "--seconds", "2"] if quick else []
-    py = [sys.executable, "-m"]
-    subprocess.run([*py, "zoo.evaluate", str(folder), "--commands", "0.5", "1.0", "1.5", *size], cwd=ROOT, check=True)
-    video = ["--seconds", "1", "--size", "120", "160"] if quick else ["--seconds", "10"]
-    subprocess.run([*py, "zoo.enjoy", str(folder), *video], cwd=ROOT, check=True)
-    return folder
 
 
 def agents(runs: list[Trial], dest: Path = AGENTS, quick: bool = False, variants: tuple[str, ...] = ()) -> dict:

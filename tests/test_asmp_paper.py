@@ -1,9 +1,9 @@
 """The driver of the paper's seeded results (benchmarks/asmp_paper.py) on a tiny schedule."""
 
+import importlib.util
 import json
 import shlex
 import shutil
-import sys
 import zipfile
 from pathlib import Path
 
@@ -11,12 +11,23 @@ import numpy as np
 import pytest
 import torch
 
-ROOT = Path(__file__).resolve().parent.parent
-sys.path.insert(0, str(ROOT / "benchmarks"))
-import asmp_paper  # noqa: E402
-import asmp_recipe  # noqa: E402
+from tests.conftest import TINY_KWARGS, TINY_PARAMS
+from zoo import experiments
 
-from tests.conftest import TINY_KWARGS, TINY_PARAMS  # noqa: E402
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def _driver(name: str):
+    """A driver script of benchmarks/ as a module (they are scripts, not a package)."""
+    spec = importlib.util.spec_from_file_location(name, ROOT / "benchmarks" / f"{name}.py")
+    module = importlib.util.module_from_spec(spec)
+    spec.loader.exec_module(module)
+    return module
+
+
+asmp_paper = _driver("asmp_paper")
+asmp_recipe = _driver("asmp_recipe")
+
 
 TINY_EVAL = ("--frictions", "0.5", "2.0", "--roughness", "0", "--robots", "4", "--seconds", "2", "--no-tiled",
              "--refit-max-epochs", "2")  # fmt: skip
@@ -107,7 +118,7 @@ def test_tiny_queue_trains_evaluates_and_draws_both_figures(tiny, monkeypatch):
     def no_training(trial):
         raise AssertionError(f"{trial.name} trained again")
 
-    monkeypatch.setattr(asmp_paper, "train", no_training)
+    monkeypatch.setattr(experiments, "train", no_training)
     asmp_paper.run(runs, eval_args=TINY_EVAL)  # again, without the logs: nothing left to do, nothing retrained
     trials = json.loads((tmp / "out" / "trials.json").read_text())
     assert sorted(trials) == sorted(t.name for t in runs)

@@ -1,0 +1,35 @@
+# The paper's seeded schedule (benchmarks/asmp_paper.py; zoo.experiments runs it). Per seed: a Passive-SE
+# base trained from scratch on tiles (μ and roughness per tile), then every variant branched from its base
+# with one μ per robot and episode, the Active variants with the estimation-reward weight; No-SE, whose
+# policy does not see the estimate, has its own base. Then the staged schedule of RMA / A-RMA for the
+# staged variants (zoo.train --stage), both partners alike: (i) the policy frozen while the estimator catches
+# up with itself in the loop (1M steps: on the shipped Active-SE the logged held-out friction R² rose from
+# 0.03 to about 0.66 within about 1M steps with the policy frozen), (ii) the estimator frozen while the policy
+# fine-tunes against it (3M steps).
+logs: logs/paper
+out: benchmarks/results/asmp/paper
+agents: trained_agents
+seeds: [0, 1, 2]
+base_steps: 10000000
+branch_steps: 5000000
+check_every: 1000000
+env_kwargs: ["privileged_critic:True"]          # every run: the critic sees the privileged terrain
+branch_env_kwargs: ["friction_source:'robot'"]  # every branch: one μ per robot and episode
+estimation_weight: -3.0                         # the recipe's best trial: active_critic_robot_w3
+variants:                                       # label: env id
+  nose: ASMP-Go1-NoSE-v0
+  passive: ASMP-Go1-Passive-v0
+  active: ASMP-Go1-Active-v0
+  active_roughness: ASMP-Go1-ActiveRoughness-v0
+  active_joint: ASMP-Go1-ActiveJoint-v0
+stages:                                         # tag, zoo.train --stage, env steps
+  - {tag: estfit, stage: estimator, steps: 1000000}
+  - {tag: staged, stage: policy, steps: 3000000}
+staged: [passive, active, active_roughness, active_joint]
+stage_scored_seeds: []     # seeds whose intermediate stage is scored too; walk checks measure it on every seed
+main_loss: {active_roughness: roughness_loss}  # the loss a variant is meant to improve (the median seed's)
+paper_figure8:             # the paper's Figure 8 table: Passive, Friction, Roughness, Joint
+  passive: {friction_loss: 1.00, roughness_loss: 1.00, torque_penalty: -0.34}
+  active: {friction_loss: 0.47, roughness_loss: 1.06, torque_penalty: -0.87}
+  active_roughness: {friction_loss: 0.99, roughness_loss: 0.72, torque_penalty: -0.84}
+  active_joint: {friction_loss: 0.49, roughness_loss: 0.80, torque_penalty: -1.18}

@@ -1,0 +1,554 @@
+# The Active-SE recipe trials of benchmarks/asmp_recipe.py (one seed each; each names the Passive-SE
+# trial it is compared with, its partner). Read by zoo.experiments.load_trials: every key is a field of
+# zoo.experiments.Trial; warm_start names a run folder (relative to the repository) or null.
+logs: logs/recipe
+out: benchmarks/results/asmp/recipe
+trials:
+- name: passive_robot
+  env: ASMP-Go1-Passive-v0
+  warm_start: logs/asmp/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - friction_source:'robot'
+  what: Passive-SE 10M + 5M with one μ per robot
+- name: active_robot
+  env: ASMP-Go1-Active-v0
+  partner: passive_robot
+  warm_start: logs/asmp/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - friction_source:'robot'
+  what: Active-SE from Passive-SE 10M, 5M, one μ per robot, weight −0.3
+- name: active_robot_w1
+  env: ASMP-Go1-Active-v0
+  partner: passive_robot
+  warm_start: logs/asmp/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - friction_source:'robot'
+  - reward_scale:-1.0
+  what: as active_robot, weight −1
+- name: passive_tiles
+  env: ASMP-Go1-Passive-v0
+  warm_start: logs/asmp/ppo/ASMP-Go1-Passive-v0_1
+  what: Passive-SE 10M + 5M on tiles
+- name: active_tiles
+  env: ASMP-Go1-Active-v0
+  partner: passive_tiles
+  warm_start: logs/asmp/ppo/ASMP-Go1-Passive-v0_1
+  what: Active-SE from Passive-SE 10M, 5M, tiles, weight −0.3
+- name: active_robot_w3
+  env: ASMP-Go1-Active-v0
+  partner: passive_robot
+  warm_start: logs/asmp/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  what: as active_robot, weight −3
+- name: passive_critic_robot
+  env: ASMP-Go1-Passive-v0
+  warm_start: logs/asmp_critic/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - friction_source:'robot'
+  params:
+  - 'vec_env_wrapper:[{''zoo.hooks.batched_env'': {''num_envs'': 1024, ''eval_num_envs'': 16, ''privileged_critic'': True}}]'
+  what: 'privileged critic: Passive-SE 10M + 5M, one μ per robot'
+- name: active_critic_robot
+  env: ASMP-Go1-Active-v0
+  partner: passive_critic_robot
+  warm_start: logs/asmp_critic/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - friction_source:'robot'
+  params:
+  - 'vec_env_wrapper:[{''zoo.hooks.batched_env'': {''num_envs'': 1024, ''eval_num_envs'': 16, ''privileged_critic'': True}}]'
+  what: 'privileged critic: Active-SE from Passive-SE 10M, 5M, one μ per robot, weight −0.3'
+- name: active_critic_robot_w1
+  env: ASMP-Go1-Active-v0
+  partner: passive_critic_robot
+  warm_start: logs/asmp_critic/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - friction_source:'robot'
+  - reward_scale:-1.0
+  params:
+  - 'vec_env_wrapper:[{''zoo.hooks.batched_env'': {''num_envs'': 1024, ''eval_num_envs'': 16, ''privileged_critic'': True}}]'
+  what: 'privileged critic: Active-SE from Passive-SE 10M, 5M, one μ per robot, weight −1'
+- name: active_critic_robot_w3
+  env: ASMP-Go1-Active-v0
+  partner: passive_critic_robot
+  warm_start: logs/asmp_critic/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  params:
+  - 'vec_env_wrapper:[{''zoo.hooks.batched_env'': {''num_envs'': 1024, ''eval_num_envs'': 16, ''privileged_critic'': True}}]'
+  what: 'privileged critic: Active-SE from Passive-SE 10M, 5M, one μ per robot, weight −3'
+- name: active_robot_w10
+  env: ASMP-Go1-Active-v0
+  partner: passive_robot
+  warm_start: logs/asmp/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - friction_source:'robot'
+  - reward_scale:-10.0
+  what: as active_robot, weight −10
+- name: active_robot_w3_15m
+  env: ASMP-Go1-Active-v0
+  partner: passive_robot_15m
+  steps: 10000000
+  warm_start: logs/recipe/active_robot_w3/ppo/ASMP-Go1-Active-v0_1
+  env_kwargs:
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  what: active_robot_w3 trained 10M more
+  before: +10M Passive-SE, +5M active_robot_w3
+- name: active_critic_robot_w10
+  env: ASMP-Go1-Active-v0
+  partner: passive_critic_robot
+  warm_start: logs/asmp_critic/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - friction_source:'robot'
+  - reward_scale:-10.0
+  params:
+  - 'vec_env_wrapper:[{''zoo.hooks.batched_env'': {''num_envs'': 1024, ''eval_num_envs'': 16, ''privileged_critic'': True}}]'
+  what: 'privileged critic: Active-SE from Passive-SE 10M, 5M, one μ per robot, weight −10'
+- name: active_critic_robot_w3_15m
+  env: ASMP-Go1-Active-v0
+  partner: passive_critic_robot_15m
+  steps: 10000000
+  warm_start: logs/recipe/active_critic_robot_w3/ppo/ASMP-Go1-Active-v0_2
+  env_kwargs:
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  params:
+  - 'vec_env_wrapper:[{''zoo.hooks.batched_env'': {''num_envs'': 1024, ''eval_num_envs'': 16, ''privileged_critic'': True}}]'
+  what: active_critic_robot_w3 trained 10M more
+  before: +10M Passive-SE, +5M active_critic_robot_w3
+- name: passive_critic_robot_15m
+  env: ASMP-Go1-Passive-v0
+  steps: 10000000
+  warm_start: logs/recipe/passive_critic_robot/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - friction_source:'robot'
+  params:
+  - 'vec_env_wrapper:[{''zoo.hooks.batched_env'': {''num_envs'': 1024, ''eval_num_envs'': 16, ''privileged_critic'': True}}]'
+  what: passive_critic_robot trained 10M more
+  before: +10M Passive-SE, +5M passive_critic_robot
+- name: active_critic_robot_w10_estfit
+  env: ASMP-Go1-Active-v0
+  partner: passive_critic_robot_estfit
+  steps: 2000000
+  warm_start: logs/recipe/active_critic_robot_w10/ppo/ASMP-Go1-Active-v0_1
+  env_kwargs:
+  - friction_source:'robot'
+  - reward_scale:-10.0
+  params:
+  - 'vec_env_wrapper:[{''zoo.hooks.batched_env'': {''num_envs'': 1024, ''eval_num_envs'': 16, ''privileged_critic'': True}}]'
+  - learning_rate:0.0
+  what: 'active_critic_robot_w10, then 2M steps with the policy frozen: only the estimator learns'
+  before: +10M Passive-SE, +5M active_critic_robot_w10
+- name: passive_critic_robot_estfit
+  env: ASMP-Go1-Passive-v0
+  steps: 2000000
+  warm_start: logs/recipe/passive_critic_robot/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - friction_source:'robot'
+  params:
+  - 'vec_env_wrapper:[{''zoo.hooks.batched_env'': {''num_envs'': 1024, ''eval_num_envs'': 16, ''privileged_critic'': True}}]'
+  - learning_rate:0.0
+  what: 'passive_critic_robot, then 2M steps with the policy frozen: only the estimator learns'
+  before: +10M Passive-SE, +5M passive_critic_robot
+- name: passive_robot_15m
+  env: ASMP-Go1-Passive-v0
+  steps: 10000000
+  warm_start: logs/recipe/passive_robot/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - friction_source:'robot'
+  what: passive_robot trained 10M more
+  before: +10M Passive-SE, +5M passive_robot
+- name: active_paper_s0_15m
+  env: ASMP-Go1-Active-v0
+  partner: passive_paper_s0_15m
+  steps: 10000000
+  warm_start: benchmarks/results/asmp/paper/runs/active_s0/ppo/ASMP-Go1-Active-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  what: the paper queue's active_s0 trained 10M more
+  before: +10M passive_base_s0, +5M active_s0
+- name: passive_paper_s0_15m
+  env: ASMP-Go1-Passive-v0
+  steps: 10000000
+  warm_start: benchmarks/results/asmp/paper/runs/passive_s0/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  what: the paper queue's passive_s0 trained 10M more
+  before: +10M passive_base_s0, +5M passive_s0
+- name: active_paper_s0_estfit
+  env: ASMP-Go1-Active-v0
+  partner: passive_paper_s0_estfit
+  steps: 2000000
+  warm_start: benchmarks/results/asmp/paper/runs/active_s0/ppo/ASMP-Go1-Active-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  params:
+  - learning_rate:0.0
+  what: 'the paper queue''s active_s0, then 2M steps with the policy frozen: only the estimator learns'
+  before: +10M passive_base_s0, +5M active_s0
+- name: passive_paper_s0_estfit
+  env: ASMP-Go1-Passive-v0
+  steps: 2000000
+  warm_start: benchmarks/results/asmp/paper/runs/passive_s0/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  params:
+  - learning_rate:0.0
+  what: 'the paper queue''s passive_s0, then 2M steps with the policy frozen: only the estimator learns'
+  before: +10M passive_base_s0, +5M passive_s0
+- name: active_paper_s0_rough
+  env: ASMP-Go1-Active-v0
+  partner: passive_paper_s0_rough
+  steps: 4000000
+  warm_start: benchmarks/results/asmp/paper/runs/active_s0/ppo/ASMP-Go1-Active-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - roughness_levels:[0.03,0.04]
+  what: the paper queue's active_s0 trained 4M more on rougher tiles (flat, 3 and 4 cm)
+  before: +10M passive_base_s0, +5M active_s0
+- name: passive_paper_s0_rough
+  env: ASMP-Go1-Passive-v0
+  steps: 4000000
+  warm_start: benchmarks/results/asmp/paper/runs/passive_s0/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - roughness_levels:[0.03,0.04]
+  what: the paper queue's passive_s0 trained 4M more on rougher tiles (flat, 3 and 4 cm)
+  before: +10M passive_base_s0, +5M passive_s0
+- name: active_paper_s0_rough_estfit
+  env: ASMP-Go1-Active-v0
+  partner: passive_paper_s0_rough_estfit
+  steps: 2000000
+  warm_start: logs/recipe/active_paper_s0_rough/ppo/ASMP-Go1-Active-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  params:
+  - learning_rate:0.0
+  what: active_paper_s0_rough, then 2M steps on the default tiles with the policy frozen
+  before: +10M passive_base_s0, +5M active_s0, +4M active_paper_s0_rough
+- name: passive_paper_s0_rough_estfit
+  env: ASMP-Go1-Passive-v0
+  steps: 2000000
+  warm_start: logs/recipe/passive_paper_s0_rough/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  params:
+  - learning_rate:0.0
+  what: passive_paper_s0_rough, then 2M steps on the default tiles with the policy frozen
+  before: +10M passive_base_s0, +5M passive_s0, +4M passive_paper_s0_rough
+- name: active_log_s0
+  env: ASMP-Go1-Active-v0
+  partner: paper/passive_s0
+  warm_start: logs/paper/passive_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-6.0
+  - reward_form:'log'
+  what: as paper/active_s0, the reward's log form, weight −6
+  before: +10M passive_base_s0
+  walk_checks: 1000000
+- name: active_log_s1
+  env: ASMP-Go1-Active-v0
+  partner: paper/passive_s1
+  warm_start: logs/paper/passive_base_s1/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-6.0
+  - reward_form:'log'
+  what: as paper/active_s1, the reward's log form, weight −6
+  before: +10M passive_base_s1
+  seed: 1
+  walk_checks: 1000000
+- name: active_log_s2
+  env: ASMP-Go1-Active-v0
+  partner: paper/passive_s2
+  warm_start: logs/paper/passive_base_s2/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-6.0
+  - reward_form:'log'
+  what: as paper/active_s2, the reward's log form, weight −6
+  before: +10M passive_base_s2
+  seed: 2
+  walk_checks: 1000000
+- name: passive_rough_base_s0
+  env: ASMP-Go1-Passive-v0
+  steps: 10000000
+  warm_start: null
+  env_kwargs:
+  - privileged_critic:True
+  - roughness_levels:[0.03,0.04]
+  what: Passive-SE from scratch with the critic on rougher tiles (flat, 3 and 4 cm)
+  walk_checks: 1000000
+- name: passive_roughbase_s0
+  env: ASMP-Go1-Passive-v0
+  warm_start: logs/recipe/passive_rough_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - roughness_levels:[0.03,0.04]
+  what: the recipe's Passive-SE branch, rougher tiles in base and branch
+  before: +10M passive_rough_base_s0
+  walk_checks: 1000000
+- name: active_roughbase_s0
+  env: ASMP-Go1-Active-v0
+  partner: passive_roughbase_s0
+  warm_start: logs/recipe/passive_rough_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - roughness_levels:[0.03,0.04]
+  what: the recipe's Active-SE branch, rougher tiles in base and branch
+  before: +10M passive_rough_base_s0
+  walk_checks: 1000000
+- name: active_roughbase_log_s0
+  env: ASMP-Go1-Active-v0
+  partner: passive_roughbase_s0
+  warm_start: logs/recipe/passive_rough_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-6.0
+  - reward_form:'log'
+  - roughness_levels:[0.03,0.04]
+  what: as active_roughbase_s0 with the reward's log form, weight −6
+  before: +10M passive_rough_base_s0
+  walk_checks: 1000000
+- name: passive_est4x_s0
+  env: ASMP-Go1-Passive-v0
+  warm_start: logs/paper/passive_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  params:
+  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
+  what: as paper/passive_s0, the estimator 128 Adam steps per rollout (not 32)
+  before: +10M passive_base_s0
+  walk_checks: 1000000
+- name: active_log_est4x_s0
+  env: ASMP-Go1-Active-v0
+  partner: passive_est4x_s0
+  warm_start: logs/paper/passive_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-6.0
+  - reward_form:'log'
+  params:
+  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
+  what: as active_log_s0, the estimator 128 Adam steps per rollout (not 32)
+  before: +10M passive_base_s0
+  walk_checks: 1000000
+- name: passive_clear_s0
+  env: ASMP-Go1-Passive-v0
+  warm_start: logs/paper/passive_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scales:{'feet_clearance':-30.0}
+  what: as paper/passive_s0, with the feet_clearance term (−30)
+  before: +10M passive_base_s0
+  walk_checks: 1000000
+- name: active_log_clear_s0
+  env: ASMP-Go1-Active-v0
+  partner: passive_clear_s0
+  warm_start: logs/paper/passive_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-6.0
+  - reward_form:'log'
+  - reward_scales:{'feet_clearance':-30.0}
+  what: as active_log_s0, with the feet_clearance term (−30)
+  before: +10M passive_base_s0
+  walk_checks: 1000000
+- name: passive_clear_s1
+  env: ASMP-Go1-Passive-v0
+  warm_start: logs/paper/passive_base_s1/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scales:{'feet_clearance':-30.0}
+  what: as paper/passive_s1, with the feet_clearance term (−30)
+  before: +10M passive_base_s1
+  seed: 1
+  walk_checks: 1000000
+- name: active_log_clear_s1
+  env: ASMP-Go1-Active-v0
+  partner: passive_clear_s1
+  warm_start: logs/paper/passive_base_s1/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-6.0
+  - reward_form:'log'
+  - reward_scales:{'feet_clearance':-30.0}
+  what: as active_log_s1, with the feet_clearance term (−30)
+  before: +10M passive_base_s1
+  seed: 1
+  walk_checks: 1000000
+- name: passive_clear_s2
+  env: ASMP-Go1-Passive-v0
+  warm_start: logs/paper/passive_base_s2/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scales:{'feet_clearance':-30.0}
+  what: as paper/passive_s2, with the feet_clearance term (−30)
+  before: +10M passive_base_s2
+  seed: 2
+  walk_checks: 1000000
+- name: active_log_clear_s2
+  env: ASMP-Go1-Active-v0
+  partner: passive_clear_s2
+  warm_start: logs/paper/passive_base_s2/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-6.0
+  - reward_form:'log'
+  - reward_scales:{'feet_clearance':-30.0}
+  what: as active_log_s2, with the feet_clearance term (−30)
+  before: +10M passive_base_s2
+  seed: 2
+  walk_checks: 1000000
+- name: passive_roughbase_clear_s0
+  env: ASMP-Go1-Passive-v0
+  warm_start: logs/recipe/passive_rough_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - roughness_levels:[0.03,0.04]
+  - reward_scales:{'feet_clearance':-30.0}
+  what: as passive_roughbase_s0, with the feet_clearance term (−30)
+  before: +10M passive_rough_base_s0
+  walk_checks: 1000000
+- name: active_roughbase_log_clear_s0
+  env: ASMP-Go1-Active-v0
+  partner: passive_roughbase_clear_s0
+  warm_start: logs/recipe/passive_rough_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-6.0
+  - reward_form:'log'
+  - roughness_levels:[0.03,0.04]
+  - reward_scales:{'feet_clearance':-30.0}
+  what: as active_roughbase_log_s0, with the feet_clearance term (−30)
+  before: +10M passive_rough_base_s0
+  walk_checks: 1000000
+- name: passive_mu2_s0
+  env: ASMP-Go1-Passive-v0
+  warm_start: logs/paper/passive_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_range:[0.25,2.0]
+  what: as paper/passive_s0, μ from U(0.25, 2.0) in the branch
+  before: +10M passive_base_s0
+  walk_checks: 1000000
+- name: active_log_mu2_s0
+  env: ASMP-Go1-Active-v0
+  partner: passive_mu2_s0
+  warm_start: logs/paper/passive_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-6.0
+  - reward_form:'log'
+  - friction_range:[0.25,2.0]
+  what: as active_log_s0, μ from U(0.25, 2.0) in the branch
+  before: +10M passive_base_s0
+  walk_checks: 1000000
+- name: passive_fwd_s0
+  env: ASMP-Go1-Passive-v0
+  warm_start: logs/paper/passive_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - command_vx_range:[0.5,1.5]
+  what: as paper/passive_s0, forward commands vx ∈ [0.5, 1.5] in the branch
+  before: +10M passive_base_s0
+  walk_checks: 1000000
+- name: active_log_fwd_s0
+  env: ASMP-Go1-Active-v0
+  partner: passive_fwd_s0
+  warm_start: logs/paper/passive_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-6.0
+  - reward_form:'log'
+  - command_vx_range:[0.5,1.5]
+  what: as active_log_s0, forward commands vx ∈ [0.5, 1.5] in the branch
+  before: +10M passive_base_s0
+  walk_checks: 1000000
+- name: passive_fwd_s1
+  env: ASMP-Go1-Passive-v0
+  warm_start: logs/paper/passive_base_s1/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - command_vx_range:[0.5,1.5]
+  what: as paper/passive_s1, forward commands vx ∈ [0.5, 1.5] in the branch
+  before: +10M passive_base_s1
+  seed: 1
+  walk_checks: 1000000
+- name: active_log_fwd_s1
+  env: ASMP-Go1-Active-v0
+  partner: passive_fwd_s1
+  warm_start: logs/paper/passive_base_s1/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-6.0
+  - reward_form:'log'
+  - command_vx_range:[0.5,1.5]
+  what: as active_log_s1, forward commands vx ∈ [0.5, 1.5] in the branch
+  before: +10M passive_base_s1
+  seed: 1
+  walk_checks: 1000000
+- name: passive_fwd_s2
+  env: ASMP-Go1-Passive-v0
+  warm_start: logs/paper/passive_base_s2/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - command_vx_range:[0.5,1.5]
+  what: as paper/passive_s2, forward commands vx ∈ [0.5, 1.5] in the branch
+  before: +10M passive_base_s2
+  seed: 2
+  walk_checks: 1000000
+- name: active_log_fwd_s2
+  env: ASMP-Go1-Active-v0
+  partner: passive_fwd_s2
+  warm_start: logs/paper/passive_base_s2/ppo/ASMP-Go1-Passive-v0_1
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-6.0
+  - reward_form:'log'
+  - command_vx_range:[0.5,1.5]
+  what: as active_log_s2, forward commands vx ∈ [0.5, 1.5] in the branch
+  before: +10M passive_base_s2
+  seed: 2
+  walk_checks: 1000000

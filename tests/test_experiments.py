@@ -1,0 +1,43 @@
+"""zoo.experiments, the queue of runs behind the benchmarks: trials as data, resolution, stages."""
+
+import pytest
+
+from tests.conftest import ROOT
+from zoo import experiments
+from zoo.experiments import Trial, base_of, chain_steps, load_trials, resolved
+
+
+def test_queue_files_load_and_every_trial_names_a_known_partner():
+    trials = load_trials(ROOT / "benchmarks" / "trials" / "recipe.yml")
+    assert len(trials) >= 40
+    for t in trials.values():
+        assert t.out == ROOT / "benchmarks" / "results" / "asmp" / "recipe"
+        assert t.command()[:4] == ["-m", "zoo.train", "--algo", "ppo"]
+
+
+def test_bad_queue_files_say_what_is_wrong(tmp_path):
+    path = tmp_path / "q.yml"
+    path.write_text("trials: [{name: a, env: ASMP-Go1-Passive-v0, colour: red}]\n")
+    with pytest.raises(ValueError, match="unknown keys \\['colour'\\]"):
+        load_trials(path)
+    path.write_text("trials: [{name: a, env: E}, {name: a, env: E}]\n")
+    with pytest.raises(ValueError, match="defined twice"):
+        load_trials(path)
+    path.write_text("runs: []\n")
+    with pytest.raises(ValueError, match="list under 'trials'"):
+        load_trials(path)
+
+
+def test_a_chain_of_stages_resolves_to_the_runs_it_starts_from(tmp_path):
+    common = dict(logs=tmp_path / "logs", out=tmp_path / "out", seed=0)
+    base = Trial("p_base_s0", "ASMP-Go1-Passive-v0", "p_base_s0", steps=100, **common)
+    branch = Trial("p_s0", "ASMP-Go1-Passive-v0", "p_s0", steps=50, warm_start=str(base.log_folder), **common)
+    stage = Trial("p_estfit_s0", "ASMP-Go1-Passive-v0", "p_estfit_s0", steps=20, warm_start=str(branch.log_folder),
+                  stage="estimator", **common)  # fmt: skip
+    runs = [base, branch, stage]
+    assert base_of(stage, runs) is branch and base_of(branch, runs) is base and base_of(base, runs) is None
+    assert chain_steps(stage, runs) == 170
+    assert resolved(branch, runs).warm_start == str(base.run_dir)  # a base: its newest run folder
+    assert resolved(stage, runs).warm_start == str(branch.run_dir)  # a branch not kept yet: its run folder
+    assert "--stage estimator" in " ".join(stage.command())
+    assert experiments.is_base(base) and not experiments.is_base(stage)
