@@ -91,7 +91,7 @@ def load_trials(path: str | Path, **common: Any) -> dict[str, Trial]:
     if not isinstance(data, dict) or not isinstance(data.get("trials"), list):
         raise ValueError(f"{path}: a queue file holds a mapping with a list under 'trials'")
     known = {f.name for f in fields(Trial)} - {"logs", "out"}
-    settings = {"logs": Path(data.get("logs", "logs")), "out": ROOT / data.get("out", "benchmarks/results")}
+    settings: dict[str, Any] = {"logs": Path(data.get("logs", "logs")), "out": ROOT / data.get("out", "benchmarks/results")}
     settings.update(common)
     trials: dict[str, Trial] = {}
     for i, item in enumerate(data["trials"]):
@@ -100,7 +100,7 @@ def load_trials(path: str | Path, **common: Any) -> dict[str, Trial]:
             raise ValueError(
                 f"{path}: trial {i} ({item.get('name')}) needs name and env; unknown keys {sorted(unknown)}"
             )
-        kwargs = {k: tuple(v) if k in ("env_kwargs", "params") else v for k, v in item.items()}
+        kwargs: dict[str, Any] = {k: tuple(v) if k in ("env_kwargs", "params") else v for k, v in item.items()}
         kwargs.setdefault("partner", item["name"])
         if kwargs["name"] in trials:
             raise ValueError(f"{path}: trial {kwargs['name']} is defined twice")
