@@ -91,7 +91,10 @@ def load_trials(path: str | Path, **common: Any) -> dict[str, Trial]:
     if not isinstance(data, dict) or not isinstance(data.get("trials"), list):
         raise ValueError(f"{path}: a queue file holds a mapping with a list under 'trials'")
     known = {f.name for f in fields(Trial)} - {"logs", "out"}
-    settings: dict[str, Any] = {"logs": Path(data.get("logs", "logs")), "out": ROOT / data.get("out", "benchmarks/results")}
+    settings: dict[str, Any] = {
+        "logs": Path(data.get("logs", "logs")),
+        "out": ROOT / data.get("out", "benchmarks/results"),
+    }
     settings.update(common)
     trials: dict[str, Trial] = {}
     for i, item in enumerate(data["trials"]):
