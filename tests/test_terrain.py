@@ -220,3 +220,29 @@ def test_mujoco_warnings_go_to_the_chosen_log_file(tmp_path, monkeypatch):
         set_mujoco_log_file(previous)
     assert "unstable" in (tmp_path / "run" / "MUJOCO_LOG.TXT").read_text()
     assert not (tmp_path / "MUJOCO_LOG.TXT").exists()
+
+
+def test_friction_redrawn_within_an_episode_reaches_the_simulation_at_its_interval():
+    from asmp_envs.envs.vector import Go1VectorEnv
+
+    env = Go1VectorEnv(num_envs=3, tile_rows=6, tile_cols=6, friction_source="robot", friction_redraw_s=0.1)
+    env.reset(seed=0)
+    task = env.task
+    before = task.tile_friction.copy()
+    steps = int(round(0.1 / task.dt))
+    for t in range(1, steps + 1):
+        env.step(np.zeros((3, 12)))
+        if t < steps:
+            np.testing.assert_array_equal(task.tile_friction, before)
+    after = task.tile_friction
+    assert not np.allclose(after[:, 0], before[:, 0])
+    assert np.all(after == after[:, :1])  # still one μ per robot
+    model_mu = task.geom_friction[:, task.scene.tile_geom_ids, 0]
+    np.testing.assert_array_equal(model_mu, after)  # what the contacts will use
+    fixed = Go1VectorEnv(num_envs=1, tile_rows=6, tile_cols=6, friction_source="robot", friction_redraw_s=0.1)
+    fixed.reset(seed=0, options={"tile_friction": 1.5})  # an explicit μ is never redrawn
+    for _ in range(2 * steps):
+        fixed.step(np.zeros((1, 12)))
+    assert np.all(fixed.task.tile_friction == 1.5)
+    with pytest.raises(ValueError, match="friction_redraw_s"):
+        Go1VectorEnv(num_envs=1, tile_rows=6, tile_cols=6, friction_source="type", friction_redraw_s=1.0)

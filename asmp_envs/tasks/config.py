@@ -59,6 +59,9 @@ class TaskConfig:
     # "uniform": U(friction_range) per tile; "robot": one U(friction_range) for all of a robot's tiles
     # per episode (walk-these-ways' per-robot randomisation); "type": the tile type's μ
     friction_source: str = "uniform"
+    # seconds between redraws of a robot's μ within its episode (by friction_source's rule; None: once per
+    # episode), so that the estimate must follow μ when it changes under the robot, as on a path over tiles
+    friction_redraw_s: float | None = None
     roughness_levels: tuple[float, ...] | None = None  # None: flat world
     tile_layout: list | None = None  # grid of terrain type names
     tile_roughness: list | None = None  # grid of roughness values (m)
@@ -109,6 +112,12 @@ class TaskConfig:
             raise ValueError(f"friction_range must be > 0, got {self.friction_range}")
         if self.friction_source not in FRICTION_SOURCES:
             raise ValueError(f"friction_source must be one of {FRICTION_SOURCES}, got {self.friction_source!r}")
+        if self.friction_redraw_s is not None:
+            self.friction_redraw_s = float(self.friction_redraw_s)
+            if not self.friction_redraw_s > 0:
+                raise ValueError(f"friction_redraw_s must be > 0 s (or None), got {self.friction_redraw_s}")
+            if self.friction_source == "type":
+                raise ValueError("friction_redraw_s redraws a random μ: it needs friction_source 'uniform' or 'robot'")
         if self.roughness_levels is not None:
             self.roughness_levels = tuple(float(x) for x in self.roughness_levels)
             if any(not (0 <= x <= ROUGHNESS_MAX) for x in self.roughness_levels):

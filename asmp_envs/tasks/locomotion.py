@@ -130,6 +130,7 @@ class Go1TerrainTask:
         self.scene: Scene = build_scene(self.world, extra_bodies=payload)
         self.model = self.scene.model
         self.dt = PHYSICS_DT * cfg.substeps
+        self._redraw_steps = max(int(round(cfg.friction_redraw_s / self.dt)), 1) if cfg.friction_redraw_s else 0
         self.max_episode_steps = int(round(cfg.episode_length_s / self.dt))
         self.batch = mujoco.batch.Batch(self.model, nsim=n, nthread=cfg.nthread)
         b = self.batch
@@ -174,6 +175,7 @@ class Go1TerrainTask:
         self.last_joint_vel = np.zeros((n, 12))
         self.command = np.zeros((n, 3))
         self.command_timer = np.zeros(n, dtype=int)
+        self.friction_timer = np.zeros(n, dtype=int)  # steps to the next redraw of μ (friction_redraw_s)
         self.gait_phase = np.zeros(n)
         self.step_count = np.zeros(n, dtype=int)
         self.added_mass = np.zeros(n)
@@ -245,6 +247,7 @@ class Go1TerrainTask:
         for i in (int(k) for k in ids):  # each robot draws from its own generator, always in this order
             rng = self.rngs[i]
             self.tile_friction[i] = self._sample_friction(rng, friction_override)
+            self.friction_timer[i] = self._redraw_steps if friction_override is None else -1
             xy, yaw = self._sample_spawn(rng, options)
             q = self._sample_body(i, rng)
             self._place_robot(i, xy, yaw, q)
@@ -263,6 +266,15 @@ class Go1TerrainTask:
         if cfg.friction_source == "robot":
             return np.full(w.num_tiles, rng.uniform(*cfg.friction_range))
         return rng.uniform(*cfg.friction_range, size=w.num_tiles)
+
+    def _redraw_friction(self, ids: np.ndarray) -> None:
+        """A new μ for robots ``ids`` (``friction_redraw_s``), from their own generators."""
+        if len(ids) == 0:
+            return
+        for i in ids:
+            self.tile_friction[i] = self._sample_friction(self.rngs[int(i)], None)
+            self.friction_timer[i] = self._redraw_steps
+        self.geom_friction[ids[:, None], self.scene.tile_geom_ids[None, :], 0] = self.tile_friction[ids]
 
     def _sample_spawn(self, rng: np.random.Generator, options: dict) -> tuple[np.ndarray, float]:
         """A spawn point away from the edges and a heading (the reset options win; drawn anyway,
@@ -413,6 +425,9 @@ class Go1TerrainTask:
         self.command_timer -= 1
         for i in np.flatnonzero(self.command_timer <= 0):
             self._resample_command(int(i))
+        if self._redraw_steps > 0:  # μ redrawn within the episode: it applies from the next step
+            self.friction_timer -= 1
+            self._redraw_friction(np.flatnonzero(self.friction_timer == 0))
         obs = self._observe(None, k)
         obs[diverged] = self.obs[diverged]  # the last finite observation stands in
         info = self._info(k, scaled)
