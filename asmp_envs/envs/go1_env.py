@@ -164,7 +164,7 @@ class Go1Env(gym.Env):
     |----------|---------|---------|
     | friction_range | (0.25, 3.0) | μ range per tile (> 0) |
     | friction_source | "uniform" | "uniform" (per tile), "robot" (one μ per robot, episode) or "type" |
-    | friction_redraw_s | None | seconds between redraws of a robot's μ within its episode (None: once per episode; an explicit `tile_friction` is never redrawn) |
+    | friction_redraw_s | None | s between redraws of a robot's μ in its episode (None: once; a given μ is kept) |
     | roughness_levels | None / id | bank of roughness amplitudes (m); None is flat |
     | tile_layout | None | grid of type names: ice 0.25, gravel 1.17, brick 2.08, grass 3.0, pavement 1.6, dirt 0.8 |
     | tile_roughness | None | grid of roughness values (m) |
