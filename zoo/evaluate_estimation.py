@@ -51,6 +51,7 @@ def main(argv: list[str] | None = None) -> dict:
                    "the speed error is then against each robot's own command")  # fmt: skip
     p.add_argument("--seed", type=int, default=default.seed)
     p.add_argument("--refit-stride", type=int, default=4, help="use every n-th valid step for the refit")
+    p.add_argument("--refit-seed", type=int, default=0, help="the refit's initialisation and batch order")
     p.add_argument("--refit-max-epochs", type=int, default=30,
                    help="the refit's epochs (its learning rate is cosine-annealed to 0 over them)")  # fmt: skip
     p.add_argument("--force", action="store_true", help="recompute runs that already have a result file")
@@ -83,7 +84,8 @@ def main(argv: list[str] | None = None) -> dict:
                 continue
         agent = load_agent(run_dir, args.model)
         print(f"{label}: evaluating {run_dir} ({agent.env_id})")
-        r = evaluate_agent(agent, grid, {"stride": args.refit_stride, "max_epochs": args.refit_max_epochs})
+        refit_kwargs = {"stride": args.refit_stride, "max_epochs": args.refit_max_epochs, "seed": args.refit_seed}
+        r = evaluate_agent(agent, grid, refit_kwargs)
         r.update(run=shown_path(run_dir), model=shown_path(agent.model_path), env_id=agent.env_id, label=label)
         path.write_text(json.dumps(r, indent=1, default=float) + "\n")
         results[label] = r
