@@ -226,3 +226,27 @@ def test_pretraining_without_labels_lowers_its_loss_and_the_evaluation_uses_the_
     assert result["backbone"] == str(out)
     model = load_model(tmp_path / "ev" / "model_oracle.pt")
     assert torch.equal(model.backbone.c1.weight, bb.c1.weight)
+
+
+def test_features_stay_on_disk_and_the_head_trains_from_the_memory_map(tmp_path):
+    from asmp_envs.vision.evaluate import FeatureStore
+    from asmp_envs.vision.model import column_stats, train_head
+
+    rng = np.random.default_rng(0)
+    store = FeatureStore(tmp_path / "f.f32")
+    rows = [rng.normal(size=(n, 5)).astype(np.float32) for n in (7, 11, 3)]
+    for r in rows:
+        store.append(r)
+    mapped = store.array()
+    assert isinstance(mapped, np.memmap) and mapped.shape == (21, 5)
+    np.testing.assert_array_equal(mapped, np.concatenate(rows))
+    mean, std = column_stats(mapped, chunk=4)  # chunked: the same as all at once
+    np.testing.assert_allclose(mean, np.concatenate(rows).mean(0), rtol=1e-6)
+    np.testing.assert_allclose(std, np.concatenate(rows).std(0, ddof=1), rtol=1e-6)
+    with pytest.raises(ValueError, match="width"):
+        store2 = FeatureStore(tmp_path / "g.f32")
+        store2.append(np.zeros((2, 3)))
+        store2.append(np.zeros((2, 4)))
+    labels = np.where(mapped[:, 0] > 0, 2.5, 0.5)
+    head, losses = train_head(mapped, labels, epochs=30, lr=1e-2)
+    assert losses[-1] < losses[0]

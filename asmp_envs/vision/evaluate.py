@@ -18,6 +18,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import tempfile
 import time
 from pathlib import Path
 from typing import Any
@@ -39,19 +40,53 @@ from asmp_envs.vision.model import (
     train_head,
 )
 
+KINDS = ("footprint", "dense")  # label pixels at the robot's footprints; ground pixels anywhere (the ceiling)
+
+
+class FeatureStore:
+    """Rows of float32 features appended to a file and read back memory-mapped, so that what
+    ``gather`` collects stays on disk: memory grows with neither the minutes of data nor the
+    number of labellers."""
+
+    def __init__(self, path: Path) -> None:
+        self.path = path
+        self._file = open(path, "wb")  # closed by array()
+        self.rows, self.width = 0, 0
+
+    def append(self, rows: np.ndarray) -> None:
+        rows = np.ascontiguousarray(rows, dtype=np.float32)
+        if self.rows and rows.shape[1] != self.width:
+            raise ValueError(f"{self.path}: rows of width {rows.shape[1]}, the store holds {self.width}")
+        self.width = rows.shape[1]
+        self._file.write(rows.tobytes())
+        self.rows += len(rows)
+
+    def array(self) -> np.ndarray:
+        """The rows so far, (K, C), memory-mapped read-only."""
+        self._file.close()
+        if self.rows == 0:
+            return np.zeros((0, self.width), np.float32)
+        return np.memmap(self.path, dtype=np.float32, mode="r", shape=(self.rows, self.width))
+
 
 def gather(
-    ds: TraversalDataset, backbones: dict[str, torch.nn.Module], per_frame: int = 256, seed: int = 0, show: bool = True
+    ds: TraversalDataset,
+    backbones: dict[str, torch.nn.Module],
+    scratch: Path,
+    per_frame: int = 256,
+    seed: int = 0,
+    show: bool = True,
 ) -> dict[str, dict[str, np.ndarray]]:
-    """Features (per backbone) and labels of sampled label pixels and of sampled ground pixels."""
+    """Features (per backbone, memory-mapped files in ``scratch``) and labels of sampled label pixels
+    and of sampled ground pixels. Shards are read one at a time."""
     rng = np.random.default_rng(seed)
     world = dataset_world(ds.manifest)
     dt = ds.manifest["dt"]
-    out: dict[str, dict[str, list]] = {
-        "footprint": {"est": [], "true": [], **{b: [] for b in backbones}},
-        "dense": {"true": [], **{b: [] for b in backbones}},
+    stores = {
+        kind: {b: FeatureStore(scratch / f"{kind}_{b}.f32") for b in backbones} for kind in ("footprint", "dense")
     }
-    for shard in tqdm(list(ds.shards()), desc=f"features {ds.root.name}", disable=not show):
+    out: dict[str, dict[str, list]] = {"footprint": {"est": [], "true": []}, "dense": {"true": []}}
+    for shard in tqdm(ds.shards(), total=len(ds), desc=f"features {ds.root.name}", disable=not show):
         for f in range(len(shard["frame_step"])):
             lab = frame_labels(shard, f, ds.camera, world, dt=dt)
             seg = shard["seg"][f]
@@ -68,8 +103,11 @@ def gather(
                 out["dense"]["true"].append(shard["tile_mu"][seg[gr[k], gc[k]]])
             for name, net in backbones.items():
                 for kind, (r, c) in picks.items():
-                    out[kind][name].append(features_at(net, shard["rgb"][f], r, c))
-    return {kind: {k: np.concatenate(v) if v else np.zeros(0) for k, v in d.items()} for kind, d in out.items()}
+                    stores[kind][name].append(features_at(net, shard["rgb"][f], r, c))
+    result = {kind: {k: np.concatenate(v) if v else np.zeros(0) for k, v in d.items()} for kind, d in out.items()}
+    for kind, by_backbone in stores.items():
+        result[kind].update({name: store.array() for name, store in by_backbone.items()})
+    return result
 
 
 def walked_tiles(ds: TraversalDataset) -> set[int]:
@@ -206,6 +244,24 @@ def inference_speed(model: FrictionModel, size=(240, 320), repeats: int = 20) ->
     return repeats / (time.perf_counter() - t)
 
 
+def _heads_of(name: str, first: bool, data: dict, ds: TraversalDataset, result: dict, epochs: int) -> dict:
+    """The heads one training set makes: its labeller's, and for the first set the oracle, floor and
+    ceiling rows; the set's label statistics go into ``result["labels"]``."""
+    fp = data["footprint"]
+    result.setdefault("labels", {})[name] = {
+        "pixels": int(len(fp["est"])),
+        "frames": sum(s["frames"] for s in ds.manifest["shards"]),
+        "label_rmse_vs_true": float(np.sqrt(np.mean((fp["est"] - fp["true"]) ** 2))),
+    }
+    heads: dict[str, tuple[str, Any]] = {name: ("conv", train_head(fp["conv"], fp["est"], epochs=epochs)[0])}
+    if first:
+        heads["oracle"] = ("conv", train_head(fp["conv"], fp["true"], epochs=epochs)[0])
+        heads["rgb_floor"] = ("rgb", train_head(fp["rgb"], fp["true"], epochs=epochs)[0])
+        dense = data["dense"]
+        heads["dense_ceiling"] = ("conv", train_head(dense["conv"], dense["true"], epochs=epochs)[0])
+    return heads
+
+
 def run(
     train_sets: dict[str, Path], test: Path, out: Path, per_frame: int = 256, epochs: int = 20,
     backbone: Path | None = None,
@@ -230,19 +286,8 @@ def run(
     heads: dict[str, tuple[str, Any]] = {}
     for i, (name, path) in enumerate(train_sets.items()):
         ds = TraversalDataset(path, camera=first.camera)
-        data = gather(ds, backbones, per_frame)
-        fp = data["footprint"]
-        result.setdefault("labels", {})[name] = {
-            "pixels": int(len(fp["est"])),
-            "frames": sum(s["frames"] for s in ds.manifest["shards"]),
-            "label_rmse_vs_true": float(np.sqrt(np.mean((fp["est"] - fp["true"]) ** 2))),
-        }
-        heads[name] = ("conv", train_head(fp["conv"], fp["est"], epochs=epochs)[0])
-        if i == 0:
-            heads["oracle"] = ("conv", train_head(fp["conv"], fp["true"], epochs=epochs)[0])
-            heads["rgb_floor"] = ("rgb", train_head(fp["rgb"], fp["true"], epochs=epochs)[0])
-            dense = data["dense"]
-            heads["dense_ceiling"] = ("conv", train_head(dense["conv"], dense["true"], epochs=epochs)[0])
+        with tempfile.TemporaryDirectory(prefix="asmp_features_") as scratch:
+            heads.update(_heads_of(name, i == 0, gather(ds, backbones, Path(scratch), per_frame), ds, result, epochs))
     out.mkdir(parents=True, exist_ok=True)
     label_figure(first, out / "labels_overlay.png")
     for name, (bb, head) in tqdm(heads.items(), desc="score"):

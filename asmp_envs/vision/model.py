@@ -127,6 +127,20 @@ class FrictionHead(nn.Module):
         return self.linear((feats - self.mean) / self.std)
 
 
+def column_stats(x: np.ndarray, chunk: int = 65536) -> tuple[np.ndarray, np.ndarray]:
+    """Mean and (unbiased) standard deviation of every column of (K, C) rows, read ``chunk`` rows at a
+    time: ``x`` may be a memory-mapped file larger than memory."""
+    n = len(x)
+    total = np.zeros(x.shape[1])
+    for start in range(0, n, chunk):
+        total += np.asarray(x[start : start + chunk], dtype=np.float64).sum(0)
+    mean = total / n
+    sq = np.zeros(x.shape[1])
+    for start in range(0, n, chunk):
+        sq += ((np.asarray(x[start : start + chunk], dtype=np.float64) - mean) ** 2).sum(0)
+    return mean, np.sqrt(sq / max(n - 1, 1))
+
+
 def train_head(
     feats: np.ndarray,
     labels: np.ndarray,
@@ -135,28 +149,32 @@ def train_head(
     lr: float = 1e-3,
     seed: int = 0,
 ) -> tuple[FrictionHead, list[float]]:
-    """Fit the head with cross-entropy on (K, C) features and their μ labels; per-epoch mean loss."""
+    """Fit the head with cross-entropy on (K, C) features and their μ labels; per-epoch mean loss.
+
+    ``feats`` may be memory-mapped (``vision.evaluate`` keeps them on disk): only a minibatch of
+    rows is in memory at a time."""
     if len(feats) != len(labels) or len(feats) == 0:
         raise ValueError(f"need as many labels as features (> 0), got {len(feats)} and {len(labels)}")
     torch.manual_seed(seed)
-    x = torch.as_tensor(feats, dtype=torch.float32)
     y = torch.as_tensor(mu_to_bin(labels))
-    head = FrictionHead(x.shape[1])
-    head.mean.copy_(x.mean(0))
-    head.std.copy_(x.std(0).clamp_min(1e-6))
+    head = FrictionHead(feats.shape[1])
+    mean, std = column_stats(feats)
+    head.mean.copy_(torch.as_tensor(mean, dtype=torch.float32))
+    head.std.copy_(torch.as_tensor(std, dtype=torch.float32).clamp_min(1e-6))
     opt = torch.optim.Adam(head.linear.parameters(), lr=lr)
     losses = []
     for _ in range(epochs):
-        order = torch.randperm(len(x))
+        order = torch.randperm(len(feats))
         total = 0.0
-        for i in range(0, len(x), batch_size):
+        for i in range(0, len(feats), batch_size):
             idx = order[i : i + batch_size]
-            loss = F.cross_entropy(head(x[idx]), y[idx])
+            rows = torch.as_tensor(np.asarray(feats[idx.numpy()]), dtype=torch.float32)
+            loss = F.cross_entropy(head(rows), y[idx])
             opt.zero_grad()
             loss.backward()
             opt.step()
             total += float(loss.detach()) * len(idx)
-        losses.append(total / len(x))
+        losses.append(total / len(feats))
     return head, losses
 
 

@@ -1,0 +1,81 @@
+"""Peak memory and time of the vision evaluation against the minutes of training data.
+
+    python benchmarks/vision_memory.py --minutes 5 15 --data ../data --out benchmarks/results/vision/memory.json
+
+For each number of minutes: collects a training set with the shipped Passive-SE (kept in
+``--data``; an existing one is reused) and a 1.2-minute test set, then runs
+``python -m asmp_envs.vision.evaluate`` with one and with two labellers (the same set twice) in a
+fresh process each and records its peak resident memory (``ru_maxrss`` of the child) and wall
+clock. The evaluation keeps features on disk (memory-mapped) and reads shards one at a time, so
+neither number of minutes nor labellers should raise the peak.
+"""
+
+from __future__ import annotations
+
+import argparse
+import json
+import os
+import resource
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+from asmp_envs.commands import recorded_command, shown_path
+
+ROOT = Path(__file__).resolve().parent.parent
+
+
+def collect(out: Path, minutes: float, world_seed: int, seed: int, robots: int, episode_s: float) -> None:
+    if (out / "manifest.json").is_file():
+        return
+    cmd = [sys.executable, "-m", "asmp_envs.vision.collect", "--out", str(out), "--minutes", str(minutes),
+           "--robots", str(robots), "--episode-s", str(episode_s), "--world-seed", str(world_seed),
+           "--seed", str(seed)]  # fmt: skip
+    subprocess.run(cmd, cwd=ROOT, check=True)
+
+
+def measured(cmd: list[str]) -> dict[str, float]:
+    """Wall clock and peak RSS (MB) of one child process (run alone: RUSAGE_CHILDREN keeps the maximum)."""
+    t0 = time.time()
+    proc = subprocess.Popen(cmd, cwd=ROOT)
+    _, status, usage = os.wait4(proc.pid, 0)
+    if status != 0:
+        raise SystemExit(f"{' '.join(cmd)} failed ({status})")
+    return {"wall_s": time.time() - t0, "peak_rss_mb": usage.ru_maxrss / 1024}
+
+
+def main(argv: list[str] | None = None) -> dict:
+    p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    p.add_argument("--minutes", type=float, nargs="+", default=[5.0, 15.0])
+    p.add_argument("--data", type=Path, default=ROOT.parent / "data")
+    p.add_argument("--out", type=Path, required=True)
+    args = p.parse_args(argv)
+    test = args.data / "memory_test_world1"
+    collect(test, 1.2, world_seed=1, seed=100, robots=2, episode_s=36)
+    rows = []
+    for minutes in args.minutes:
+        train = args.data / f"memory_train_{minutes:g}min"
+        collect(train, minutes, world_seed=0, seed=0, robots=4, episode_s=75)
+        for labellers in (1, 2):
+            sets = [f"passive{k}={train}" for k in range(labellers)]
+            out = args.data / f"memory_eval_{minutes:g}min_{labellers}"
+            cmd = [sys.executable, "-m", "asmp_envs.vision.evaluate", "--train", *sets, "--test", str(test),
+                   "--out", str(out)]  # fmt: skip
+            row = {"minutes": minutes, "labellers": labellers, **measured(cmd)}
+            rows.append(row)
+            print(row, flush=True)
+    result = {
+        "rows": rows,
+        "data": shown_path(args.data.resolve()),
+        "peak_rss": "ru_maxrss of the evaluation process, MB",
+        "resource_limit_note": f"RLIMIT_AS {resource.getrlimit(resource.RLIMIT_AS)}",
+        "command": recorded_command("benchmarks/vision_memory.py", argv).replace("-m ", "", 1),
+    }
+    args.out.parent.mkdir(parents=True, exist_ok=True)
+    args.out.write_text(json.dumps(result, indent=1) + "\n")
+    return result
+
+
+if __name__ == "__main__":
+    main()
