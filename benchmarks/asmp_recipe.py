@@ -24,6 +24,8 @@ import json
 import shlex
 from pathlib import Path
 
+import yaml
+
 from zoo.experiments import ROOT, evaluate, load_trials, train, trials_log
 
 OUT = ROOT / "benchmarks" / "results" / "asmp" / "recipe"
@@ -77,12 +79,20 @@ def table() -> str:
     # The seeded runs of benchmarks/asmp_paper.py use the recipe on a base trained from scratch with the critic.
     paper = ROOT / PAPER_RUNS.parent
     paper_log = trials_log(paper)
+    schedule = yaml.safe_load((ROOT / "benchmarks" / "trials" / "paper.yml").read_text())
+    stage_tags = [s["tag"] for s in schedule["stages"]]
     for path in sorted((paper / "estimation").glob("*_s[0-9]*.json")):
         label, seed = path.stem, path.stem.rsplit("_s", 1)[1]
+        rest = label.rsplit("_s", 1)[0]
+        tag = next((t for t in stage_tags if rest.endswith(f"_{t}")), None)  # a stage: its partner's same stage
+        partner = f"passive_{tag}_s{seed}" if tag else f"passive_s{seed}"
         e = paper_log.get(label, {})
         minutes = f"{e['train_minutes']:.0f}" if "train_minutes" in e else "–"
         what = f"the paper queue, seed {seed}: {e.get('what', '')}"
-        row = _row(f"paper/{label}", label, f"passive_s{seed}", what, path.parent, f"5M (+10M base_s{seed})", minutes)
+        steps = f"5M (+10M base_s{seed})"
+        if tag:
+            steps = f"{e.get('steps', 0) / 1e6:g}M, stage {tag} (after the 5M branch of base_s{seed})"
+        row = _row(f"paper/{label}", label, partner, what, path.parent, steps, minutes)
         if row and not label.startswith("nose"):  # No-SE has no estimator of its own to compare
             lines.append(row)
     for t in TRIALS.values():
