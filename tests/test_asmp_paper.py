@@ -85,7 +85,8 @@ def test_the_plan_branches_every_variant_from_its_seeds_base():
 def tiny(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("paper")
     runs = asmp_paper.plan(seeds=(0,), base_steps=1024, branch_steps=512, check_every=1024, logs=tmp / "logs",
-                           out=tmp / "out", env_kwargs=tuple(TINY_KWARGS), params=tuple(TINY_PARAMS))  # fmt: skip
+                           out=tmp / "out", env_kwargs=tuple(TINY_KWARGS), params=tuple(TINY_PARAMS),
+                           stage_steps=(256, 512), staged=("passive", "active"))  # fmt: skip
     asmp_paper.run(runs, eval_args=TINY_EVAL)
     shutil.rmtree(tmp / "logs")  # log folders may not outlive a session: all below uses the kept runs
     return tmp, runs
@@ -103,7 +104,12 @@ def test_every_finished_run_is_kept_with_what_loading_needs(tiny):
             assert not (folder / f"{t.env}.zip").exists()  # a base is not shipped
             continue
         assert (folder / f"{t.env}.zip").is_file() and (folder / t.env / "vecnormalize.pkl").is_file()
-        assert json.loads((folder / "warm_start.json").read_text())["source_timesteps"] >= 1024
+        stage = asmp_paper.stage_of(t)
+        assert json.loads((folder / "warm_start.json").read_text())["source_timesteps"] >= (
+            1024 if stage == "branch" else 256
+        )
+        if stage != "branch":  # a stage records what it froze
+            assert json.loads((folder / "stage.json").read_text())["stage"] == t.stage
         est = torch.load(folder / "estimator.pt", weights_only=True)
         assert est["optimizer"] is None and est["state_dict"]
         assert load_agent(folder).env_id == t.env  # a run folder as zoo's commands take it
@@ -124,6 +130,12 @@ def test_tiny_queue_trains_evaluates_and_draws_both_figures(tiny, monkeypatch):
     assert sorted(trials) == sorted(t.name for t in runs)
     summary = asmp_paper.figures(runs, out=tmp / "out")
     assert set(summary) == set(asmp_paper.VARIANTS)
+    # each variant at its last stage: the staged ones after both stages, the others as branched
+    assert {v: s["stage"] for v, s in summary.items()} == {
+        "nose": "branch", "passive": "staged", "active": "staged", "active_roughness": "branch",
+        "active_joint": "branch",
+    }  # fmt: skip
+    assert summary["active"]["per_seed"][0]["steps"] == 1024 + 512 + 256 + 512  # the whole schedule's steps
     passive = summary["passive"]["mean_and_interval"]
     assert passive["on_policy_friction_loss_ratio"][0] == pytest.approx(1.0)
     active = summary["active"]["per_seed"][0]

@@ -199,7 +199,7 @@ def keep(trial: Trial) -> Path:
     src, folder = trial.run_dir, kept(trial)
     folder.mkdir(parents=True, exist_ok=True)
     first = src.parent / f"{trial.env}_1"  # a resumed run's first folder holds warm_start.json
-    for f in (src / "walk_checks.json", first / "warm_start.json"):
+    for f in (src / "walk_checks.json", first / "warm_start.json", first / "stage.json"):
         if f.is_file():
             shutil.copy2(f, folder / f.name)
     if is_base(trial):  # a base is needed again only by its branches, which are kept themselves
