@@ -40,4 +40,13 @@ def test_a_chain_of_stages_resolves_to_the_runs_it_starts_from(tmp_path):
     assert resolved(branch, runs).warm_start == str(base.run_dir)  # a base: its newest run folder
     assert resolved(stage, runs).warm_start == str(branch.run_dir)  # a branch not kept yet: its run folder
     assert "--stage estimator" in " ".join(stage.command())
+    # once its source is kept, a run starts from the kept folder, and the chain still resolves through it
+    kept_folder = experiments.kept(branch)
+    (kept_folder / "ASMP-Go1-Passive-v0").mkdir(parents=True)
+    (kept_folder / "ASMP-Go1-Passive-v0.zip").write_bytes(b"")
+    (tmp_path / "out" / "estimation").mkdir(parents=True)
+    (tmp_path / "out" / "estimation" / "p_s0.json").write_text("{}")
+    started = resolved(stage, runs)
+    assert started.warm_start == experiments.shown_path(kept_folder)
+    assert base_of(started, runs) is branch
     assert experiments.is_base(base) and not experiments.is_base(stage)

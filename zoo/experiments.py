@@ -162,7 +162,9 @@ def base_of(trial: Trial, runs: list[Trial]) -> Trial | None:
 
 
 def _start_folders(source: Trial) -> tuple[str, ...]:
-    return (str(source.log_folder), str(source.run_dir), str(kept(source)))
+    """Every way a trial's warm start may name ``source``: its log folder, its newest run folder, its
+    kept folder (absolute, or as ``resolved`` writes it, relative to the repository)."""
+    return (str(source.log_folder), str(source.run_dir), str(kept(source)), shown_path(kept(source)))
 
 
 def resolved(trial: Trial, runs: list[Trial]) -> Trial:
