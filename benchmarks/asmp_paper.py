@@ -34,6 +34,7 @@ trained again: seeds can be trained in different sessions.
 from __future__ import annotations
 
 import argparse
+import dataclasses
 import json
 import shlex
 from pathlib import Path
@@ -131,21 +132,13 @@ def plan(
             before = f"{branch.before}, +{branch_steps / 1e6:g}M {branch.name}"
             for (tag, stage, _), n in zip(STAGES, steps_of, strict=True):
                 scored = stage == STAGES[-1][1] or s in scored_seeds
-                branch = Trial(
-                    f"{v}_{tag}_s{s}",
-                    VARIANTS[v],
-                    f"passive_{tag}_s{s}",
-                    steps=n,
-                    warm_start=str(branch.log_folder),
-                    seed=s,
-                    env_kwargs=branch.env_kwargs,
-                    stage=stage,
-                    before=before,
-                    what=f"{branch.name}, then {STAGE_WHAT[stage]}",
-                    scored=scored,
-                    **common,
-                )
-                stage_runs.append(branch)  # fmt: skip
+                # a stage is the run before it, continued: same env, seed and kwargs
+                branch = dataclasses.replace(
+                    branch, name=f"{v}_{tag}_s{s}", partner=f"passive_{tag}_s{s}", steps=n,
+                    warm_start=str(branch.log_folder), stage=stage, before=before,
+                    what=f"{branch.name}, then {STAGE_WHAT[stage]}", scored=scored,
+                )  # fmt: skip
+                stage_runs.append(branch)
                 before = f"{before}, +{n / 1e6:g}M {branch.name}"
     return runs + stage_runs
 

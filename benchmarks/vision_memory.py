@@ -1,13 +1,14 @@
 """Peak memory and time of the vision evaluation against the minutes of training data.
 
-    python benchmarks/vision_memory.py --minutes 5 15 --data ../data --out benchmarks/results/vision/memory.json
+    python benchmarks/vision_memory.py --rows 5x1 5x2 15x1 --data ../data --out benchmarks/results/vision/memory.json
 
-For each number of minutes: collects a training set with the shipped Passive-SE (kept in
-``--data``; an existing one is reused) and a 1.2-minute test set, then runs
-``python -m asmp_envs.vision.evaluate`` with one and with two labellers (the same set twice) in a
-fresh process each and records its peak resident memory (``ru_maxrss`` of the child) and wall
-clock. The evaluation keeps features on disk (memory-mapped) and reads shards one at a time, so
-neither number of minutes nor labellers should raise the peak.
+Each row ``MINUTESxLABELLERS``: a training set of that many minutes collected with the shipped
+Passive-SE (kept in ``--data``; an existing one is reused) and a 1.2-minute test set, then
+``python -m asmp_envs.vision.evaluate`` with that many labellers (the same set given under
+several names) in a fresh process; it records the evaluation's peak resident memory
+(``ru_maxrss`` of the child) and wall clock. The evaluation keeps features on disk
+(memory-mapped) and reads shards one at a time, so neither the minutes nor the number of
+labellers should raise the peak.
 """
 
 from __future__ import annotations
@@ -45,26 +46,34 @@ def measured(cmd: list[str]) -> dict[str, float]:
     return {"wall_s": time.time() - t0, "peak_rss_mb": usage.ru_maxrss / 1024}
 
 
+def _row(text: str) -> tuple[float, int]:
+    try:
+        minutes, labellers = text.lower().split("x")
+        return float(minutes), int(labellers)
+    except ValueError:
+        raise argparse.ArgumentTypeError(f"a row is MINUTESxLABELLERS (e.g. 5x2), got {text!r}") from None
+
+
 def main(argv: list[str] | None = None) -> dict:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("--minutes", type=float, nargs="+", default=[5.0, 15.0])
+    p.add_argument("--rows", nargs="+", type=_row, default=[(5.0, 1), (5.0, 2), (15.0, 1), (15.0, 2)],
+                   help="MINUTESxLABELLERS, e.g. 5x1 15x2 (default: 5x1 5x2 15x1 15x2)")  # fmt: skip
     p.add_argument("--data", type=Path, default=ROOT.parent / "data")
     p.add_argument("--out", type=Path, required=True)
     args = p.parse_args(argv)
     test = args.data / "memory_test_world1"
     collect(test, 1.2, world_seed=1, seed=100, robots=2, episode_s=36)
     rows = []
-    for minutes in args.minutes:
+    for minutes, labellers in args.rows:
         train = args.data / f"memory_train_{minutes:g}min"
         collect(train, minutes, world_seed=0, seed=0, robots=4, episode_s=75)
-        for labellers in (1, 2):
-            sets = [f"passive{k}={train}" for k in range(labellers)]
-            out = args.data / f"memory_eval_{minutes:g}min_{labellers}"
-            cmd = [sys.executable, "-m", "asmp_envs.vision.evaluate", "--train", *sets, "--test", str(test),
-                   "--out", str(out)]  # fmt: skip
-            row = {"minutes": minutes, "labellers": labellers, **measured(cmd)}
-            rows.append(row)
-            print(row, flush=True)
+        sets = [f"passive{k}={train}" for k in range(labellers)]
+        out = args.data / f"memory_eval_{minutes:g}min_{labellers}"
+        cmd = [sys.executable, "-m", "asmp_envs.vision.evaluate", "--train", *sets, "--test", str(test),
+               "--out", str(out)]  # fmt: skip
+        row = {"minutes": minutes, "labellers": labellers, **measured(cmd)}
+        rows.append(row)
+        print(row, flush=True)
     result = {
         "rows": rows,
         "data": shown_path(args.data.resolve()),

@@ -103,7 +103,9 @@ def test_every_finished_run_is_kept_with_what_loading_needs(tiny):
             assert (folder / "walk_checks.json").is_file()
             assert not (folder / f"{t.env}.zip").exists()  # a base is not shipped
             continue
-        assert (folder / f"{t.env}.zip").is_file() and (folder / t.env / "vecnormalize.pkl").is_file()
+        # (this is also where every variant is trained through zoo.train's command line)
+        for name in (f"{t.env}.zip", f"{t.env}/vecnormalize.pkl", f"{t.env}/config.yml", "estimator.pt"):
+            assert (folder / name).is_file(), name
         stage = asmp_paper.stage_of(t)
         assert json.loads((folder / "warm_start.json").read_text())["source_timesteps"] >= (
             1024 if stage == "branch" else 256

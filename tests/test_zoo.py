@@ -10,7 +10,6 @@ import numpy as np
 import pytest
 import torch
 
-from asmp_envs.registration import ASMP_VARIANTS
 from tests.conftest import ROOT, TINY, run, subprocess_env, tiny_hook
 
 
@@ -32,14 +31,6 @@ def train(tmp: Path, env_id: str, steps: int = 2048, extra: list[str] = ()) -> P
 def active_run(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("zoo")
     return train(tmp, "ASMP-Go1-Active-v0", steps=4096, extra=["--save-freq", "1024", "--seed", "3"])
-
-
-@pytest.mark.slow
-@pytest.mark.parametrize("env_id", [e for e in ASMP_VARIANTS if e != "ASMP-Go1-Active-v0"])
-def test_each_variant_trains_through_the_cli(tmp_path, env_id):
-    run_dir = train(tmp_path, env_id)
-    for name in (f"{env_id}.zip", "estimator.pt", f"{env_id}/vecnormalize.pkl", f"{env_id}/config.yml"):
-        assert (run_dir / name).is_file(), name
 
 
 @pytest.mark.slow
