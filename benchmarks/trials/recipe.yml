@@ -552,3 +552,34 @@ trials:
   before: +10M passive_base_s2
   seed: 2
   walk_checks: 1000000
+# Re-sensing (issue "Active-SE on every seed", goal 4): the staged pair of seed 1, then one more
+# estimator stage (policy frozen) with μ redrawn every 2 s within the episode, so that μ changes under
+# the estimator as it does at tile borders; scored on the grid and by zoo.evaluate_resensing.
+- name: passive_redraw_s1
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_staged_s1/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  what: paper/passive_staged_s1, then 1M steps of estimator stage with μ redrawn every 2 s
+  before: +10M passive_base_s1, +5M passive_s1, +1M passive_estfit_s1, +3M passive_staged_s1
+  seed: 1
+  walk_checks: 1000000
+- name: active_redraw_s1
+  env: ASMP-Go1-Active-v0
+  partner: passive_redraw_s1
+  warm_start: benchmarks/results/asmp/paper/runs/active_staged_s1/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  what: paper/active_staged_s1, then 1M steps of estimator stage with μ redrawn every 2 s
+  before: +10M passive_base_s1, +5M active_s1, +1M active_estfit_s1, +3M active_staged_s1
+  seed: 1
+  walk_checks: 1000000
