@@ -4,6 +4,8 @@
     python benchmarks/asmp_paper.py run --seeds 1       # one seed's runs
     python benchmarks/asmp_paper.py figures             # figure5.png, figure8.md / paper.json from what finished
     python benchmarks/asmp_paper.py agents              # the median seed of every variant into trained_agents/
+    python benchmarks/asmp_paper.py agents --variants passive active   # only these; the others' entries kept
+    python benchmarks/asmp_paper.py cards               # each shipped agent's README.md card, from agents.json
     python benchmarks/asmp_paper.py list                # every run and its command
     python benchmarks/asmp_paper.py run --seeds 1 0 --staged passive active   # seeds in this order, two staged
 
@@ -350,7 +352,10 @@ def agents(runs: list[Trial], dest: Path = AGENTS, quick: bool = False, variants
         folder = package_agent(trial, dest, quick=quick)
         chosen[v] = {"folder": str(folder.relative_to(dest)), "seed": seed, "by": key, "seeds": summary[v]["seeds"],
                      "stage": stage}  # fmt: skip
-        chosen[v]["scores"] = {k: summary[v]["per_seed"][seed][k] for k in (key, "speed_error", "torque_penalty")}
+        row = summary[v]["per_seed"][seed]
+        chosen[v]["scores"] = {k: row[k] for k in (key, *CARD_SCORES) if k in row}
+        chosen[v]["steps"] = row["steps"]
+        chosen[v]["run"] = row["run"]
         chain = [trial]
         while (source := base_of(chain[0], runs)) is not None:
             chain.insert(0, resolved(source, runs))
@@ -359,7 +364,69 @@ def agents(runs: list[Trial], dest: Path = AGENTS, quick: bool = False, variants
         chosen[v]["command"] = chosen[v]["commands"][-1]
     (dest / "agents.json").write_text(json.dumps(chosen, indent=1) + "\n")
     write_agents_readme(chosen, dest)
+    for v, entry in chosen.items():
+        write_card(v, entry, dest)
     return chosen
+
+
+# what an agent's card reports from its seed's grid scoring (zoo.evaluate_estimation, benchmarks/results/asmp/paper/)
+CARD_SCORES = ("on_policy_friction_loss", "on_policy_friction_loss_ratio", "refit_friction_loss",
+               "refit_friction_loss_ratio", "on_policy_roughness_loss", "on_policy_roughness_loss_ratio",
+               "speed_error", "torque_penalty", "falls_at_mu_ge_half", "robots")  # fmt: skip
+
+
+def write_card(variant: str, entry: dict, dest: Path) -> Path:
+    """``<agent folder>/README.md``: what the agent is, how to load it, the commands that trained it,
+    its grid scores and its held-out evaluation, all from ``agents.json`` and ``evaluation.json``."""
+    folder = dest / entry["folder"]
+    env_id = VARIANTS[variant]
+    ev = json.loads((folder / "evaluation" / "evaluation.json").read_text())
+    scores = entry["scores"]
+    lines = [
+        f"# `{env_id}`, seed {entry['seed']}",
+        "",
+        f"The median seed of seeds {', '.join(map(str, entry['seeds']))} of the paper queue's `{env_id}` "
+        f"(`benchmarks/asmp_paper.py agents`), chosen by `{entry['by']}` (the loss this variant is meant "
+        f"to improve), not the best seed; stage: {entry.get('stage', 'branch')}"
+        + (f", {entry['steps']:,} env steps in all." if "steps" in entry else "."),
+        "",
+        "    from asmp_envs.agents import load_agent",
+        f'    agent = load_agent("trained_agents/{entry["folder"]}")',
+        f"    python -m zoo.enjoy trained_agents/{entry['folder']} --command 1.0 0 0",
+        "",
+        "The model zip and `vecnormalize.pkl` are pickles (as in Stable-Baselines3): load only a folder you",
+        "trust as you would its code. `estimator.pt` loads with `torch.load(weights_only=True)`."
+        + (f" The loading files are links to the kept run `{entry['run']}`." if "run" in entry else ""),
+        "",
+        "## How it was trained",
+        "",
+        *(f"{i}. `{c}`" for i, c in enumerate([entry["base_command"], *entry.get("commands", [entry["command"]])], 1)),
+        "",
+        "## Grid scores (`benchmarks/results/asmp/paper/`, `zoo.evaluate_estimation`)",
+        "",
+        "Constant worlds μ × roughness at 1 m/s. Friction loss: mean squared error of the μ estimate;",
+        "roughness loss: of the roughness in units of 2 cm. Ratios divide by the same seed's Passive-SE at",
+        "the same stage; the refit is a fresh estimator fitted on this agent's behaviour.",
+        "",
+        "| measure | value |",
+        "|---|---|",
+        *(f"| {k} | {scores[k]:.3f} |" if isinstance(scores[k], float) else f"| {k} | {scores[k]} |" for k in scores),
+        "",
+        f"## Held-out evaluation (`evaluation/`, `python -m zoo.evaluate {entry['folder']} --commands 0.5 1.0 1.5`)",
+        "",
+        f"{ev['commands'][0]['num_robots']} robots on world {ev['world_seed']}, {ev['commands'][0]['seconds']:g} s, "
+        "μ in [0.25, 3.0]; the video is `videos/`.",
+        "",
+        "| command vx (m/s) | \\|vx − command\\| (m/s) | falls | estimator R² friction / roughness |",
+        "|---|---|---|---|",
+    ]
+    for c in ev["commands"]:
+        m = c.get("estimator_metrics", {})
+        r2 = f"{m.get('r2_friction', float('nan')):.2f} / {m.get('r2_roughness', float('nan')):.2f}"
+        lines.append(f"| {c.get('command', ['?'])[0]} | {c['mean_speed_error']:.3f} | {c['falls']} | {r2} |")
+    path = folder / "README.md"
+    path.write_text("\n".join(lines) + "\n")
+    return path
 
 
 def relink(runs: list[Trial], dest: Path = AGENTS) -> None:
@@ -411,7 +478,7 @@ def write_agents_readme(chosen: dict, dest: Path) -> None:
 
 def main(argv: list[str] | None = None) -> None:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
-    p.add_argument("action", choices=["run", "figures", "agents", "relink", "list"])
+    p.add_argument("action", choices=["run", "figures", "agents", "relink", "cards", "list"])
     p.add_argument("--seeds", type=int, nargs="+", default=list(SEEDS), help="in the order they train")
     p.add_argument("--staged", nargs="+", default=list(STAGED), choices=STAGED,
                    help="the variants whose branches are staged (default: all four)")  # fmt: skip
@@ -429,6 +496,9 @@ def main(argv: list[str] | None = None) -> None:
         figures(runs)
     elif args.action == "relink":
         relink(runs)
+    elif args.action == "cards":  # the shipped agents' cards again, from agents.json (agents writes them)
+        for v, entry in json.loads((AGENTS / "agents.json").read_text()).items():
+            print(write_card(v, entry, AGENTS))
     else:
         print(json.dumps(agents(runs, variants=tuple(args.variants or ())), indent=1))
 

@@ -167,6 +167,9 @@ def test_agents_are_packaged_loadable_with_evaluation_and_video(tiny):
         assert list((folder / "evaluation").glob("*.png"))
         agent = load_agent(folder)
         assert agent.env_id == env_id and agent.estimator is not None
+        card = (folder / "README.md").read_text()  # the agent's card: what it is, how it was trained, its scores
+        assert card.startswith(f"# `{env_id}`, seed 0") and entry["command"] in card and entry["base_command"] in card
+        assert f"| {entry['by']} | {entry['scores'][entry['by']]:.3f} |" in card and "| 1.0 |" in card
     assert json.loads((tmp / "agents" / "agents.json").read_text()) == chosen
     readme = (tmp / "agents" / "README.md").read_text()
     assert all(f"`{entry['folder']}`" in readme for entry in chosen.values())

@@ -246,3 +246,46 @@ def test_friction_redrawn_within_an_episode_reaches_the_simulation_at_its_interv
     assert np.all(fixed.task.tile_friction == 1.5)
     with pytest.raises(ValueError, match="friction_redraw_s"):
         Go1VectorEnv(num_envs=1, tile_rows=6, tile_cols=6, friction_source="type", friction_redraw_s=1.0)
+
+
+def test_terrain_curriculum_bands_the_world_and_moves_robots_as_legged_gym_does():
+    from asmp_envs.envs.vector import Go1VectorEnv
+
+    levels = (0.01, 0.02, 0.03, 0.04)
+    env = Go1VectorEnv(num_envs=6, tile_rows=6, tile_cols=10, roughness_levels=levels, terrain_curriculum=True,
+                       spawn_margin=1.0)  # fmt: skip
+    env.reset(seed=0)
+    task = env.task
+    rough = task.world.roughness
+    assert (rough == rough[:1]).all()  # every row alike: the bands are columns
+    np.testing.assert_array_equal(rough[0], [0, 0, 0.01, 0.01, 0.02, 0.02, 0.03, 0.03, 0.04, 0.04])  # west to east
+    assert set(task.terrain_level) <= {0, 1, 2}  # robots start in the lower half of the 5 levels
+    for i in range(6):  # each starts in its level's band
+        assert rough[0, task.world.tile_at(task.spawn_xy[i]) % 10] == (0.0, *levels)[task.terrain_level[i]]
+    _, _, _, _, info = env.step(np.zeros((6, 12)))
+    np.testing.assert_array_equal(info["terrain_level"], task.terrain_level)
+
+    def end_episodes(walked_m, command):
+        task.terrain_level[:] = 2
+        for i in range(6):
+            task.command[i] = command
+            task.qpos[i, 0:2] = task.spawn_xy[i] + (walked_m, 0.0)
+        task.reset()
+        return task.terrain_level.copy()
+
+    assert (end_episodes(4.5, (1.0, 0, 0)) == 3).all()  # walked more than curriculum_promote_m (4 m): up
+    assert (end_episodes(2.0, (1.0, 0, 0)) == 1).all()  # less than half of 1 m/s × 20 s: down
+    assert (end_episodes(2.0, (0.1, 0, 0)) == 2).all()  # neither: stays
+    task.terrain_level[:] = 4
+    for i in range(6):
+        task.qpos[i, 0:2] = task.spawn_xy[i] + (4.5, 0.0)
+    task.reset()  # past the last level: a random one
+    assert set(task.terrain_level) <= set(range(5)) and len(set(task.terrain_level)) > 1
+    off = Go1VectorEnv(num_envs=1, tile_rows=6, tile_cols=10, roughness_levels=levels)
+    off.reset(seed=0)
+    assert "terrain_level" not in off.step(np.zeros((1, 12)))[4]  # off by default
+    for kwargs, match in [({"roughness_levels": None}, "roughness_levels"), ({"tile_cols": 4}, "column per level"),
+                          ({"tile_roughness": [[0.0] * 10] * 6}, "tile_roughness")]:  # fmt: skip
+        with pytest.raises(ValueError, match=match):
+            TaskConfig(**{"tile_rows": 6, "tile_cols": 10, "roughness_levels": levels, "terrain_curriculum": True,
+                          **kwargs})  # fmt: skip

@@ -166,6 +166,8 @@ class Go1Env(gym.Env):
     | friction_source | "uniform" | "uniform" (per tile), "robot" (one μ per robot, episode) or "type" |
     | friction_redraw_s | None | s between redraws of a robot's μ in its episode (None: once; a given μ is kept) |
     | roughness_levels | None / id | bank of roughness amplitudes (m); None is flat |
+    | terrain_curriculum | False | legged_gym's: columns banded by roughness, a level per robot (info terrain_level) |
+    | curriculum_promote_m | 4.0 | m walked from the start that moves a robot up a level |
     | tile_layout | None | grid of type names: ice 0.25, gravel 1.17, brick 2.08, grass 3.0, pavement 1.6, dirt 0.8 |
     | tile_roughness | None | grid of roughness values (m) |
     | tile_rows, tile_cols, tile_size | 16, 16, 2.0 | world grid |

@@ -63,6 +63,13 @@ class TaskConfig:
     # episode), so that the estimate must follow μ when it changes under the robot, as on a path over tiles
     friction_redraw_s: float | None = None
     roughness_levels: tuple[float, ...] | None = None  # None: flat world
+    # legged_gym's terrain curriculum (_update_terrain_curriculum), off by default: the world's tile
+    # columns are bands of rising roughness (flat, then each level, west to east), a robot starts each
+    # episode in the band of its level, and at the end of an episode it moves up a level when it walked
+    # more than curriculum_promote_m from its start, down when it walked less than half its commanded
+    # distance over a whole episode; past the last level it goes to a random one.
+    terrain_curriculum: bool = False
+    curriculum_promote_m: float = 4.0  # legged_gym: half its 8 m terrain block
     tile_layout: list | None = None  # grid of terrain type names
     tile_roughness: list | None = None  # grid of roughness values (m)
     tile_rows: int = 16
@@ -122,6 +129,15 @@ class TaskConfig:
             self.roughness_levels = tuple(float(x) for x in self.roughness_levels)
             if any(not (0 <= x <= ROUGHNESS_MAX) for x in self.roughness_levels):
                 raise ValueError(f"roughness_levels must lie in [0, {ROUGHNESS_MAX}] m, got {self.roughness_levels}")
+        self.terrain_curriculum = bool(self.terrain_curriculum)
+        if self.terrain_curriculum:
+            if not any(x > 0 for x in self.roughness_levels or ()):
+                raise ValueError("terrain_curriculum needs roughness_levels above 0 m (its levels)")
+            if self.tile_roughness is not None:
+                raise ValueError("terrain_curriculum lays out the roughness itself: leave tile_roughness None")
+            levels = 1 + len({x for x in self.roughness_levels if x > 0})
+            if int(self.tile_cols) < levels:
+                raise ValueError(f"terrain_curriculum needs a tile column per level ({levels}), got {self.tile_cols}")
         if self.tile_layout is not None:
             for name in (n for row in self.tile_layout for n in row):
                 if name not in TERRAIN_TYPES:
@@ -134,7 +150,7 @@ class TaskConfig:
         for name in (
             "tile_size", "action_scale", "gait_frequency", "gait_kappa", "negative_reward_sigma",
             "tracking_sigma_lin", "tracking_sigma_ang", "foot_force_sigma", "foot_vel_sigma",
-            "command_resample_s", "episode_length_s", "fall_tilt", "foot_clearance_height",
+            "command_resample_s", "episode_length_s", "fall_tilt", "foot_clearance_height", "curriculum_promote_m",
         ):  # fmt: skip
             if not float(getattr(self, name)) > 0:
                 raise ValueError(f"{name} must be > 0, got {getattr(self, name)}")

@@ -105,6 +105,22 @@ def combine_rewards(scaled: dict[str, np.ndarray], combination: str, sigma: floa
     return pos * np.exp(neg / sigma)
 
 
+def curriculum_levels(cfg: TaskConfig) -> tuple[float, ...]:
+    """terrain_curriculum's levels (m): flat, then every roughness level, rising."""
+    return (0.0, *sorted({float(x) for x in cfg.roughness_levels or () if x > 0}))
+
+
+def column_levels(cols: int, num_levels: int) -> np.ndarray:
+    """The curriculum level of every tile column: equal bands, west (flat) to east (roughest)."""
+    return np.arange(cols) * num_levels // cols
+
+
+def curriculum_bands(cfg: TaskConfig) -> np.ndarray:
+    """(rows, cols) roughness grid of terrain_curriculum."""
+    levels = np.array(curriculum_levels(cfg))
+    return np.tile(levels[column_levels(cfg.tile_cols, len(levels))], (cfg.tile_rows, 1))
+
+
 class Go1TerrainTask:
     """N robots, each in its own copy of one tiled world, stepped together.
 
@@ -123,7 +139,7 @@ class Go1TerrainTask:
             tile_size=cfg.tile_size,
             roughness_levels=cfg.roughness_levels,
             layout=cfg.tile_layout,
-            roughness=cfg.tile_roughness,
+            roughness=curriculum_bands(cfg) if cfg.terrain_curriculum else cfg.tile_roughness,
             seed=cfg.world_seed,
         )
         payload = add_towed_box(mass=cfg.payload_mass) if cfg.payload_mass > 0 else None
@@ -187,6 +203,12 @@ class Go1TerrainTask:
         self.fixed_command = np.full((n, 3), np.nan)  # NaN: sampled; set_command pins a robot's
         if cfg.command is not None:
             self.fixed_command[:] = cfg.command
+        # terrain_curriculum: each robot's level (its band of roughness), where its episode started,
+        # and whether it has had one (the first reset places it, it does not move it)
+        self.terrain_level = np.zeros(n, dtype=int)
+        self.spawn_xy = np.zeros((n, 2))
+        self._had_episode = np.zeros(n, dtype=bool)
+        self._num_levels = len(curriculum_levels(cfg)) if cfg.terrain_curriculum else 0
 
     # ------------------------------------------------------------------ copies and pickling
     # The batch is a C++ object: a copy rebuilds the world and the batch from the config (both
@@ -243,12 +265,15 @@ class Go1TerrainTask:
         if set(options) - known:
             raise ValueError(f"unknown reset options {sorted(set(options) - known)}; known: {sorted(known)}")
         friction_override = self._friction_option(options)
+        if self._num_levels:  # before the batch reset: it needs where each episode ended
+            self._update_terrain_levels(ids)
         self.batch.reset(ids, stage=mujoco.mjtStage.mjSTAGE_NONE)
         for i in (int(k) for k in ids):  # each robot draws from its own generator, always in this order
             rng = self.rngs[i]
             self.tile_friction[i] = self._sample_friction(rng, friction_override)
             self.friction_timer[i] = self._redraw_steps if friction_override is None else -1
-            xy, yaw = self._sample_spawn(rng, options)
+            xy, yaw = self._sample_spawn(i, rng, options)
+            self.spawn_xy[i] = xy
             q = self._sample_body(i, rng)
             self._place_robot(i, xy, yaw, q)
             if "command" in options:
@@ -276,18 +301,44 @@ class Go1TerrainTask:
             self.friction_timer[i] = self._redraw_steps
         self.geom_friction[ids[:, None], self.scene.tile_geom_ids[None, :], 0] = self.tile_friction[ids]
 
-    def _sample_spawn(self, rng: np.random.Generator, options: dict) -> tuple[np.ndarray, float]:
+    def _sample_spawn(self, i: int, rng: np.random.Generator, options: dict) -> tuple[np.ndarray, float]:
         """A spawn point away from the edges and a heading (the reset options win; drawn anyway,
         so that an option does not shift the robot's later draws)."""
         ex, ey = self.world.extent
         mx, my = max(ex - self.cfg.spawn_margin, 0.0), max(ey - self.cfg.spawn_margin, 0.0)
-        xy = rng.uniform([-mx, -my], [mx, my])
+        if self._num_levels:  # in the band of the robot's level (its part within the margin)
+            lo, hi = self._band_x(int(self.terrain_level[i]))
+            lo, hi = min(max(lo, -mx), mx), max(min(hi, mx), -mx)
+            xy = rng.uniform([lo, -my], [max(hi, lo), my])
+        else:
+            xy = rng.uniform([-mx, -my], [mx, my])
         yaw = rng.uniform(-np.pi, np.pi)
         if "spawn_xy" in options:
             xy = np.asarray(options["spawn_xy"], dtype=float)
         if "spawn_yaw" in options:
             yaw = float(options["spawn_yaw"])
         return xy, yaw
+
+    def _update_terrain_levels(self, ids: np.ndarray) -> None:
+        """legged_gym's ``_update_terrain_curriculum`` for robots ``ids``, whose episode ends here."""
+        cfg, n_levels = self.cfg, self._num_levels
+        for i in (int(k) for k in ids):
+            rng = self.rngs[i]
+            if not self._had_episode[i]:  # legged_gym starts robots up to level 5 of 10: here the lower half
+                self.terrain_level[i] = rng.integers((n_levels + 1) // 2)
+                self._had_episode[i] = True
+                continue
+            walked = float(np.linalg.norm(self.qpos[i, 0:2] - self.spawn_xy[i]))  # NaN (diverged): no move
+            up = walked > cfg.curriculum_promote_m
+            down = not up and walked < 0.5 * float(np.linalg.norm(self.command[i, 0:2])) * cfg.episode_length_s
+            level = int(self.terrain_level[i]) + int(up) - int(down)
+            self.terrain_level[i] = rng.integers(n_levels) if level >= n_levels else max(level, 0)
+
+    def _band_x(self, level: int) -> tuple[float, float]:
+        """The x range (m) of the tile columns of terrain_curriculum's ``level``."""
+        w = self.world
+        cols = np.flatnonzero(column_levels(w.cols, self._num_levels) == level)
+        return cols[0] * w.tile_size - w.extent[0], (cols[-1] + 1) * w.tile_size - w.extent[0]
 
     def _sample_body(self, i: int, rng: np.random.Generator) -> np.ndarray:
         """Domain randomisation of robot ``i`` (added mass, motor strength, gait phase); its
@@ -433,6 +484,8 @@ class Go1TerrainTask:
         info = self._info(k, scaled)
         info["diverged"] = diverged
         info["fell"] = terminated
+        if self._num_levels:
+            info["terrain_level"] = self.terrain_level.copy()  # the level of the episode this step belongs to
         self.last_joint_vel[:] = k["joint_vel"]
         self.prev_xy[:] = xy
         self.prev_yaw[:] = k["yaw"]
