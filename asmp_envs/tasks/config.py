@@ -135,7 +135,7 @@ class TaskConfig:
                 raise ValueError("terrain_curriculum needs roughness_levels above 0 m (its levels)")
             if self.tile_roughness is not None:
                 raise ValueError("terrain_curriculum lays out the roughness itself: leave tile_roughness None")
-            levels = 1 + len({x for x in self.roughness_levels if x > 0})
+            levels = 1 + len({x for x in self.roughness_levels or () if x > 0})
             if int(self.tile_cols) < levels:
                 raise ValueError(f"terrain_curriculum needs a tile column per level ({levels}), got {self.tile_cols}")
         if self.tile_layout is not None:
