@@ -382,6 +382,7 @@ def write_card(variant: str, entry: dict, dest: Path) -> Path:
     env_id = VARIANTS[variant]
     ev = json.loads((folder / "evaluation" / "evaluation.json").read_text())
     scores = entry["scores"]
+    shown = shown_path(folder)  # relative to the repository when it is inside it
     lines = [
         f"# `{env_id}`, seed {entry['seed']}",
         "",
@@ -391,8 +392,8 @@ def write_card(variant: str, entry: dict, dest: Path) -> Path:
         + (f", {entry['steps']:,} env steps in all." if "steps" in entry else "."),
         "",
         "    from asmp_envs.agents import load_agent",
-        f'    agent = load_agent("trained_agents/{entry["folder"]}")',
-        f"    python -m zoo.enjoy trained_agents/{entry['folder']} --command 1.0 0 0",
+        f'    agent = load_agent("{shown}")',
+        f"    python -m zoo.enjoy {shown} --command 1.0 0 0",
         "",
         "The model zip and `vecnormalize.pkl` are pickles (as in Stable-Baselines3): load only a folder you",
         "trust as you would its code. `estimator.pt` loads with `torch.load(weights_only=True)`."
@@ -412,7 +413,7 @@ def write_card(variant: str, entry: dict, dest: Path) -> Path:
         "|---|---|",
         *(f"| {k} | {scores[k]:.3f} |" if isinstance(scores[k], float) else f"| {k} | {scores[k]} |" for k in scores),
         "",
-        f"## Held-out evaluation (`evaluation/`, `python -m zoo.evaluate {entry['folder']} --commands 0.5 1.0 1.5`)",
+        f"## Held-out evaluation (`evaluation/`, `python -m zoo.evaluate {shown} --commands 0.5 1.0 1.5`)",
         "",
         f"{ev['commands'][0]['num_robots']} robots on world {ev['world_seed']}, {ev['commands'][0]['seconds']:g} s, "
         "μ in [0.25, 3.0]; the video is `videos/`.",
