@@ -143,7 +143,7 @@ def run(
             "sidewalk_length_m": float(np.linalg.norm(CORNER - START) + np.linalg.norm(GOAL - CORNER)),
             "shortcut_length_m": float(np.linalg.norm(GOAL - START)),
         },  # fmt: skip
-        "map_source": "true mu through the overhead camera (the vision prediction is not built yet)",
+        "map_source": "plans: true mu via the overhead camera; plans_from_prediction: each vision model's",
         "runs": runs,
         "plans": {},
         "executions": {},
