@@ -250,3 +250,24 @@ def test_features_stay_on_disk_and_the_head_trains_from_the_memory_map(tmp_path)
     labels = np.where(mapped[:, 0] > 0, 2.5, 0.5)
     head, losses = train_head(mapped, labels, epochs=30, lr=1e-2)
     assert losses[-1] < losses[0]
+
+
+def test_a_camera_close_to_the_ground_sees_it_in_a_full_size_world():
+    """MuJoCo clips at vis.map.znear × the model's extent: 0.33 m in the default 32 m world, which
+    rendered the ground under and just ahead of the robot camera (about 0.3 m up) as sky."""
+    import mujoco
+
+    from asmp_envs.tasks.config import TaskConfig
+    from asmp_envs.tasks.locomotion import Go1TerrainTask
+
+    task = Go1TerrainTask(1, TaskConfig())  # 16 × 16 tiles of 2 m
+    model, data = task.model, mujoco.MjData(task.model)
+    data.qpos[2] = -5.0  # the robot out of the way, below the ground
+    mujoco.mj_forward(model, data)
+    cam = mujoco.MjvCamera()
+    cam.lookat[:], cam.distance, cam.elevation = (3.0, 3.0, 0.0), 0.25, -90.0  # 0.25 m above the ground
+    with mujoco.Renderer(model, 48, 64) as r:
+        r.enable_segmentation_rendering()
+        r.update_scene(data, camera=cam)
+        ids = r.render()[..., 0]
+    assert np.isin(ids, task.scene.tile_geom_ids).all()  # every pixel a tile, none sky

@@ -22,6 +22,7 @@ from asmp_envs.sim.terrain import TileWorld, add_terrain
 PHYSICS_DT = 0.005
 OVERHEAD_CAMERA = "overhead"
 TRACKING_CAMERA = "track"
+NEAR_CLIP_M = 0.02  # m: every camera renders from 2 cm on (the robot camera sits about 0.3 m above ground)
 
 
 @dataclass
@@ -89,6 +90,9 @@ def build_scene(
         extra_bodies(spec, trunk)
 
     model = spec.compile()
+    # MuJoCo's near clipping plane is vis.map.znear × the model's extent: 1 % of a 32 m world is 0.33 m,
+    # so the robot camera (about 0.3 m up) lost the ground right below and ahead of it (rendered as sky).
+    model.vis.map.znear = NEAR_CLIP_M / model.stat.extent
     tile_ids = np.array([model.geom(n).id for n in tile_names])
     sensor_slices = {}
     for s in range(model.nsensor):
