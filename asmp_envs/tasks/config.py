@@ -113,6 +113,10 @@ class TaskConfig:
     joint_noise: float = 0.05  # rad, uniform, at reset
     nthread: int = 2
 
+    def curriculum_levels(self) -> tuple[float, ...]:
+        """terrain_curriculum's levels (m): flat, then every roughness level, rising."""
+        return (0.0, *sorted({float(x) for x in self.roughness_levels or () if x > 0}))
+
     def __post_init__(self) -> None:
         self.friction_range = _pair("friction_range", self.friction_range, 0.0, FRICTION_MAX)
         if self.friction_range[0] <= 0:
@@ -135,7 +139,7 @@ class TaskConfig:
                 raise ValueError("terrain_curriculum needs roughness_levels above 0 m (its levels)")
             if self.tile_roughness is not None:
                 raise ValueError("terrain_curriculum lays out the roughness itself: leave tile_roughness None")
-            levels = 1 + len({x for x in self.roughness_levels or () if x > 0})
+            levels = len(self.curriculum_levels())
             if int(self.tile_cols) < levels:
                 raise ValueError(f"terrain_curriculum needs a tile column per level ({levels}), got {self.tile_cols}")
         if self.tile_layout is not None:

@@ -105,11 +105,6 @@ def combine_rewards(scaled: dict[str, np.ndarray], combination: str, sigma: floa
     return pos * np.exp(neg / sigma)
 
 
-def curriculum_levels(cfg: TaskConfig) -> tuple[float, ...]:
-    """terrain_curriculum's levels (m): flat, then every roughness level, rising."""
-    return (0.0, *sorted({float(x) for x in cfg.roughness_levels or () if x > 0}))
-
-
 def column_levels(cols: int, num_levels: int) -> np.ndarray:
     """The curriculum level of every tile column: equal bands, west (flat) to east (roughest)."""
     return np.arange(cols) * num_levels // cols
@@ -117,7 +112,7 @@ def column_levels(cols: int, num_levels: int) -> np.ndarray:
 
 def curriculum_bands(cfg: TaskConfig) -> np.ndarray:
     """(rows, cols) roughness grid of terrain_curriculum."""
-    levels = np.array(curriculum_levels(cfg))
+    levels = np.array(cfg.curriculum_levels())
     return np.tile(levels[column_levels(cfg.tile_cols, len(levels))], (cfg.tile_rows, 1))
 
 
@@ -208,7 +203,7 @@ class Go1TerrainTask:
         self.terrain_level = np.zeros(n, dtype=int)
         self.spawn_xy = np.zeros((n, 2))
         self._had_episode = np.zeros(n, dtype=bool)
-        self._num_levels = len(curriculum_levels(cfg)) if cfg.terrain_curriculum else 0
+        self._num_levels = len(cfg.curriculum_levels()) if cfg.terrain_curriculum else 0
 
     # ------------------------------------------------------------------ copies and pickling
     # The batch is a C++ object: a copy rebuilds the world and the batch from the config (both
