@@ -31,6 +31,11 @@ from asmp_envs.estimation.wrappers import EstimatorVecEnv, split_kwargs
 # with and planning measures costs with unless told another agent.
 DEFAULT_AGENT = Path(__file__).resolve().parents[1] / "trained_agents" / "ppo" / "ASMP-Go1-Passive-v0_1"
 
+# Task settings that schedule training (μ redrawn within an episode, the terrain curriculum), not
+# the agent: an agent's env leaves them out, so that the world an evaluation asks for (a constant-μ
+# grid, type tiles, a fixed spawn) is the world it gets; a caller may still pass them as overrides.
+TRAINING_SCHEDULES = ("friction_redraw_s", "terrain_curriculum")
+
 
 @dataclass
 class Agent:
@@ -45,12 +50,13 @@ class Agent:
     task_kwargs: dict[str, Any] = field(default_factory=dict)
 
     def make_env(self, num_envs: int, seed: int, **overrides: Any) -> VecEnv:
-        """A batched env like the training one (frozen normalisation), with task overrides.
+        """A batched env like the training one (frozen normalisation, ``TRAINING_SCHEDULES``
+        left out), with task overrides.
 
         Its observation is the policy's alone: a privileged critic's part is left out (the
         policy pads it and never reads it), so the agent is evaluated on what a robot senses.
         """
-        kwargs = {**self.task_kwargs, **overrides}
+        kwargs = {k: v for k, v in self.task_kwargs.items() if k not in TRAINING_SCHEDULES} | overrides
         base = Go1SB3VecEnv(num_envs=num_envs, seed=seed, info_keys=(), **kwargs)
         env: VecEnv = base
         if self.estimation is not None and self.estimator is not None:

@@ -12,6 +12,7 @@ import pytest
 from stable_baselines3.common.vec_env import DummyVecEnv, VecNormalize
 
 from asmp_envs.agents import load_agent
+from asmp_envs.envs.vector import batched_base
 
 AGENTS = Path(__file__).resolve().parent.parent / "trained_agents"
 SHIPPED = json.loads((AGENTS / "agents.json").read_text())
@@ -62,3 +63,17 @@ def test_shipped_agent_walks_in_gym_make_with_its_estimator_checkpoint(variant):
         estimates.append(infos[0]["estimate"][0])
     assert abs(np.mean(speeds[-50:]) - 1.0) < 0.3, f"{agent.env_id} walks at {np.mean(speeds[-50:]):.2f} m/s"
     assert np.isfinite(estimates).all() and 0.0 < np.mean(estimates[-50:]) < 4.0
+
+
+def test_an_agent_trained_with_a_schedule_is_evaluated_in_the_world_asked_for():
+    # An agent trained with μ redrawn within its episodes and the terrain curriculum: its env for an
+    # evaluation (type tiles: a redraw would be refused there) has neither, unless asked explicitly.
+    agent = load_agent(AGENTS / SHIPPED["active"]["folder"])
+    agent.task_kwargs = {**agent.task_kwargs, "friction_source": "robot", "friction_redraw_s": 0.1,
+                         "terrain_curriculum": True}  # fmt: skip
+    for overrides in ({"friction_source": "type"}, {}):
+        config = batched_base(agent.make_env(2, 0, tile_rows=4, tile_cols=4, **overrides)).config
+        assert config.friction_redraw_s is None and not config.terrain_curriculum
+    assert batched_base(agent.make_env(2, 0, tile_rows=4, tile_cols=4)).config.friction_source == "robot"
+    redrawn = batched_base(agent.make_env(1, 0, tile_rows=4, tile_cols=4, friction_redraw_s=0.1)).config
+    assert redrawn.friction_redraw_s == 0.1
