@@ -583,3 +583,33 @@ trials:
   before: +10M passive_base_s1, +5M active_s1, +1M active_estfit_s1, +3M active_staged_s1
   seed: 1
   walk_checks: 1000000
+# then the policy stage with μ still redrawn every 2 s: the estimator frozen (as trained above), the
+# policy fine-tuned 3M steps, rewarded for making that estimator right after every change of μ.
+- name: passive_redraw_staged_s1
+  env: ASMP-Go1-Passive-v0
+  warm_start: logs/recipe/passive_redraw_s1/ppo/ASMP-Go1-Passive-v0_1
+  steps: 3000000
+  stage: policy
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  what: passive_redraw_s1, then 3M steps of policy stage with μ redrawn every 2 s
+  before: +10M passive_base_s1, +5M passive_s1, +1M passive_estfit_s1, +3M passive_staged_s1, +1M passive_redraw_s1
+  seed: 1
+  walk_checks: 1000000
+- name: active_redraw_staged_s1
+  env: ASMP-Go1-Active-v0
+  partner: passive_redraw_staged_s1
+  warm_start: logs/recipe/active_redraw_s1/ppo/ASMP-Go1-Active-v0_1
+  steps: 3000000
+  stage: policy
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  what: active_redraw_s1, then 3M steps of policy stage with μ redrawn every 2 s
+  before: +10M passive_base_s1, +5M active_s1, +1M active_estfit_s1, +3M active_staged_s1, +1M active_redraw_s1
+  seed: 1
+  walk_checks: 1000000
