@@ -8,7 +8,9 @@ Passive-SE (kept in ``--data``; an existing one is reused) and a 1.2-minute test
 several names) in a fresh process; it records the evaluation's peak resident memory
 (``ru_maxrss`` of the child) and wall clock. The evaluation keeps features on disk
 (memory-mapped) and reads shards one at a time, so neither the minutes nor the number of
-labellers should raise the peak.
+labellers should raise what it allocates (its anonymous resident memory). ``ru_maxrss`` also counts
+the pages of those files while they are mapped and read, which the kernel reclaims when memory is
+short; the two parts are recorded apart.
 """
 
 from __future__ import annotations
@@ -36,14 +38,41 @@ def collect(out: Path, minutes: float, world_seed: int, seed: int, robots: int, 
     subprocess.run(cmd, cwd=ROOT, check=True)
 
 
-def measured(cmd: list[str]) -> dict[str, float]:
-    """Wall clock and peak RSS (MB) of one child process (run alone: RUSAGE_CHILDREN keeps the maximum)."""
+def _status_kb(pid: int) -> dict[str, int]:
+    """Resident memory of a live process from ``/proc/<pid>/status`` (kB): all of it, its anonymous
+    part (what the process allocated) and its file-backed part (pages of mapped files, here the
+    memory-mapped features, which the kernel may drop and read again)."""
+    try:
+        lines = Path(f"/proc/{pid}/status").read_text().splitlines()
+    except OSError:
+        return {}
+    keys = {"VmRSS:": "rss", "RssAnon:": "anon", "RssFile:": "file"}
+    return {keys[p[0]]: int(p[1]) for p in (line.split() for line in lines) if p and p[0] in keys}
+
+
+def measured(cmd: list[str], every_s: float = 0.2) -> dict[str, float]:
+    """Wall clock and peak memory (MB) of one child process: ``ru_maxrss`` (run alone:
+    RUSAGE_CHILDREN keeps the maximum) and the peaks of its anonymous and file-backed resident
+    memory, sampled every ``every_s``."""
     t0 = time.time()
     proc = subprocess.Popen(cmd, cwd=ROOT)
-    _, status, usage = os.wait4(proc.pid, 0)
+    peak = {"anon": 0, "file": 0}
+    while True:
+        pid, status, usage = os.wait4(proc.pid, os.WNOHANG)
+        if pid:
+            break
+        for k, v in _status_kb(proc.pid).items():
+            if k in peak:
+                peak[k] = max(peak[k], v)
+        time.sleep(every_s)
     if status != 0:
         raise SystemExit(f"{' '.join(cmd)} failed ({status})")
-    return {"wall_s": time.time() - t0, "peak_rss_mb": usage.ru_maxrss / 1024}
+    return {
+        "wall_s": time.time() - t0,
+        "peak_rss_mb": usage.ru_maxrss / 1024,
+        "peak_anon_rss_mb": peak["anon"] / 1024,
+        "peak_file_rss_mb": peak["file"] / 1024,
+    }
 
 
 def _row(text: str) -> tuple[float, int]:
@@ -77,7 +106,9 @@ def main(argv: list[str] | None = None) -> dict:
     result = {
         "rows": rows,
         "data": shown_path(args.data.resolve()),
-        "peak_rss": "ru_maxrss of the evaluation process, MB",
+        "peak_rss": "ru_maxrss of the evaluation process, MB; peak_anon_rss / peak_file_rss: the peaks of its "
+        "RssAnon (allocated) and RssFile (pages of mapped files: the memory-mapped features) in "
+        "/proc/<pid>/status, sampled every 0.2 s",
         "resource_limit_note": f"RLIMIT_AS {resource.getrlimit(resource.RLIMIT_AS)}",
         "command": recorded_command("benchmarks/vision_memory.py", argv).replace("-m ", "", 1),
     }
