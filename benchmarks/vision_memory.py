@@ -39,14 +39,13 @@ def collect(out: Path, minutes: float, world_seed: int, seed: int, robots: int, 
 
 
 def _status_kb(pid: int) -> dict[str, int]:
-    """Resident memory of a live process from ``/proc/<pid>/status`` (kB): all of it, its anonymous
-    part (what the process allocated) and its file-backed part (pages of mapped files, here the
+    """Resident memory of a live process from ``/proc/<pid>/status`` (kB): its anonymous part (what the process allocated) and its file-backed part (pages of mapped files, here the
     memory-mapped features, which the kernel may drop and read again)."""
     try:
         lines = Path(f"/proc/{pid}/status").read_text().splitlines()
     except OSError:
         return {}
-    keys = {"VmRSS:": "rss", "RssAnon:": "anon", "RssFile:": "file"}
+    keys = {"RssAnon:": "anon", "RssFile:": "file"}
     return {keys[p[0]]: int(p[1]) for p in (line.split() for line in lines) if p and p[0] in keys}
 
 
@@ -62,8 +61,7 @@ def measured(cmd: list[str], every_s: float = 0.2) -> dict[str, float]:
         if pid:
             break
         for k, v in _status_kb(proc.pid).items():
-            if k in peak:
-                peak[k] = max(peak[k], v)
+            peak[k] = max(peak[k], v)
         time.sleep(every_s)
     if status != 0:
         raise SystemExit(f"{' '.join(cmd)} failed ({status})")
