@@ -58,6 +58,7 @@ from zoo.experiments import (
     package_agent,
     resolved,
     run,
+    stage_tag,
 )
 
 SCHEDULE_FILE = ROOT / "benchmarks" / "trials" / "paper.yml"
@@ -72,7 +73,8 @@ CHECK_EVERY = int(SCHEDULE["check_every"])
 ESTIMATION_WEIGHT = float(SCHEDULE["estimation_weight"])
 CRITIC, *_ = SCHEDULE["env_kwargs"]
 ROBOT_MU, *_ = SCHEDULE["branch_env_kwargs"]
-STAGES = tuple((s["tag"], s["stage"], int(s["steps"])) for s in SCHEDULE["stages"])  # (tag, zoo stage, env steps)
+# (tag, zoo stage, env steps, env kwargs the stage adds: they carry on to the stages after it)
+STAGES = tuple((s["tag"], s["stage"], int(s["steps"]), tuple(s.get("env_kwargs", ()))) for s in SCHEDULE["stages"])
 STAGED = tuple(SCHEDULE["staged"])  # No-SE's policy never reads the estimate: not staged
 STAGE_SCORED_SEEDS = tuple(SCHEDULE["stage_scored_seeds"])
 VARIANTS = dict(SCHEDULE["variants"])  # label -> env id
@@ -91,19 +93,18 @@ def plan(
     out: Path = OUT,
     env_kwargs: tuple[str, ...] = (),
     params: tuple[str, ...] = (),
-    stage_steps: tuple[int, ...] | None = None,
+    stages: tuple[tuple[str, str, int, tuple[str, ...]], ...] = STAGES,
     staged: tuple[str, ...] = STAGED,
     scored_seeds: tuple[int, ...] = STAGE_SCORED_SEEDS,
 ) -> list[Trial]:
     """Every run in the order it trains: per seed, the Passive-SE base, its four branches, then
     No-SE's base and branch; then the stages of ``staged`` variants' branches, seed by seed
-    (``stage_steps`` overrides the steps of ``STAGES``; the intermediate stages are scored on
-    ``scored_seeds`` only, the last on every seed). ``env_kwargs`` / ``params`` go to every run
+    (``stages``: (tag, zoo stage, steps, env kwargs), ``STAGES`` unless given; the policy stages are scored on every seed,
+    the estimator stages on ``scored_seeds`` only). ``env_kwargs`` / ``params`` go to every run
     (the tests shrink it)."""
     runs, stage_runs = [], []
     common = dict(logs=logs, out=out, walk_checks=check_every, params=params)
     env_kwargs = (*env_kwargs, CRITIC)
-    steps_of = stage_steps or tuple(n for *_, n in STAGES)
     for s in seeds:
         base = {
             v: Trial(f"{v}_base_s{s}", VARIANTS[v], f"{v}_base_s{s}", steps=base_steps, warm_start=None, seed=s,
@@ -132,13 +133,15 @@ def plan(
             if v not in staged:
                 continue
             before = f"{branch.before}, +{branch_steps / 1e6:g}M {branch.name}"
-            for (tag, stage, _), n in zip(STAGES, steps_of, strict=True):
-                scored = stage == STAGES[-1][1] or s in scored_seeds
+            for tag, stage, n, stage_kwargs in stages:
+                scored = stage == "policy" or s in scored_seeds  # a policy stage ends a fit / fine-tune pair
                 # a stage is the run before it, continued: same env, seed and kwargs
                 branch = dataclasses.replace(
                     branch, name=f"{v}_{tag}_s{s}", partner=f"passive_{tag}_s{s}", steps=n,
+                    env_kwargs=(*branch.env_kwargs, *stage_kwargs),
                     warm_start=str(branch.log_folder), stage=stage, before=before,
-                    what=f"{branch.name}, then {STAGE_WHAT[stage]}", scored=scored,
+                    what=f"{branch.name}, then {STAGE_WHAT[stage]}{''.join(f', {k}' for k in stage_kwargs)}",
+                    scored=scored,
                 )  # fmt: skip
                 stage_runs.append(branch)
                 before = f"{before}, +{n / 1e6:g}M {branch.name}"
@@ -151,8 +154,7 @@ STAGE_WHAT = {"estimator": "the policy frozen while the estimator learns", "poli
 
 def stage_of(trial: Trial) -> str:
     """``branch`` or a tag of ``STAGES``."""
-    rest = trial.name.rsplit("_s", 1)[0]
-    return next((tag for tag, *_ in STAGES if rest.endswith(f"_{tag}")), "branch")
+    return stage_tag(trial.name, (tag for tag, *_ in STAGES)) or "branch"
 
 
 def _variant(trial: Trial) -> str:

@@ -26,7 +26,7 @@ from pathlib import Path
 
 import yaml
 
-from zoo.experiments import ROOT, evaluate, load_trials, train, trials_log
+from zoo.experiments import ROOT, evaluate, load_trials, stage_tag, train, trials_log
 
 OUT = ROOT / "benchmarks" / "results" / "asmp" / "recipe"
 SETUP = ROOT / "benchmarks" / "results" / "asmp" / "setup" / "estimation"
@@ -83,8 +83,9 @@ def table() -> str:
     stage_tags = [s["tag"] for s in schedule["stages"]]
     for path in sorted((paper / "estimation").glob("*_s[0-9]*.json")):
         label, seed = path.stem, path.stem.rsplit("_s", 1)[1]
-        rest = label.rsplit("_s", 1)[0]
-        tag = next((t for t in stage_tags if rest.endswith(f"_{t}")), None)  # a stage: its partner's same stage
+        if label in TRIALS:  # a recipe trial that the paper queue links to: its own row below
+            continue
+        tag = stage_tag(label, stage_tags)  # a stage: its partner's same stage
         partner = f"passive_{tag}_s{seed}" if tag else f"passive_s{seed}"
         e = paper_log.get(label, {})
         minutes = f"{e['train_minutes']:.0f}" if "train_minutes" in e else "–"

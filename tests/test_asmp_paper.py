@@ -29,6 +29,8 @@ asmp_paper = _driver("asmp_paper")
 asmp_recipe = _driver("asmp_recipe")
 
 
+# the tiny queue's stages: the redraw pair of the schedule, shortened (a stage's env kwargs carry on to the next)
+TINY_STAGES = (("redraw", "estimator", 256, ("friction_redraw_s:2.0",)), ("redraw_staged", "policy", 512, ()))
 TINY_EVAL = ("--frictions", "0.5", "2.0", "--roughness", "0", "--robots", "4", "--seconds", "2", "--no-tiled",
              "--refit-max-epochs", "2")  # fmt: skip
 
@@ -74,11 +76,15 @@ def test_the_plan_branches_every_variant_from_its_seeds_base():
         tags = [tag for tag, *_ in asmp_paper.STAGES]
         before = f"{variant}_s{t.seed}" if stage == tags[0] else f"{variant}_{tags[tags.index(stage) - 1]}_s{t.seed}"
         assert asmp_paper.base_of(t, runs).name == before
-        assert t.stage == dict((tag, zoo_stage) for tag, zoo_stage, _ in asmp_paper.STAGES)[stage]
+        assert t.stage == {tag: zoo_stage for tag, zoo_stage, *_ in asmp_paper.STAGES}[stage]
         assert f"--stage {t.stage}" in " ".join(t.command())
     staged = [t for t in runs if asmp_paper.stage_of(t) != "branch"]
     assert len(staged) == 2 * len(asmp_paper.STAGED) * len(asmp_paper.STAGES)  # every staged variant, both seeds
     assert not any(t.name.startswith("nose") for t in staged)  # No-SE's policy never reads the estimate
+    # μ is redrawn within the episode from the redraw stage on, never before it
+    redrawn = {t.name.rsplit("_s", 1)[0] for t in runs if "friction_redraw_s:2.0" in t.env_kwargs}
+    assert redrawn == {f"{v}_{tag}" for v in asmp_paper.STAGED for tag in ("redraw", "redraw_staged")}
+    assert {asmp_paper.stage_of(t) for t in staged} == {tag for tag, *_ in asmp_paper.STAGES}
 
 
 @pytest.fixture(scope="module")
@@ -86,7 +92,7 @@ def tiny(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("paper")
     runs = asmp_paper.plan(seeds=(0,), base_steps=1024, branch_steps=512, check_every=1024, logs=tmp / "logs",
                            out=tmp / "out", env_kwargs=tuple(TINY_KWARGS), params=tuple(TINY_PARAMS),
-                           stage_steps=(256, 512), staged=("passive", "active"))  # fmt: skip
+                           stages=TINY_STAGES, staged=("passive", "active"))  # fmt: skip
     asmp_paper.run(runs, eval_args=TINY_EVAL)
     shutil.rmtree(tmp / "logs")  # log folders may not outlive a session: all below uses the kept runs
     return tmp, runs
@@ -134,7 +140,7 @@ def test_tiny_queue_trains_evaluates_and_draws_both_figures(tiny, monkeypatch):
     assert set(summary) == set(asmp_paper.VARIANTS)
     # each variant at its last stage: the staged ones after both stages, the others as branched
     assert {v: s["stage"] for v, s in summary.items()} == {
-        "nose": "branch", "passive": "staged", "active": "staged", "active_roughness": "branch",
+        "nose": "branch", "passive": "redraw_staged", "active": "redraw_staged", "active_roughness": "branch",
         "active_joint": "branch",
     }  # fmt: skip
     assert summary["active"]["per_seed"][0]["steps"] == 1024 + 512 + 256 + 512  # the whole schedule's steps

@@ -50,3 +50,11 @@ def test_a_chain_of_stages_resolves_to_the_runs_it_starts_from(tmp_path):
     assert started.warm_start == experiments.shown_path(kept_folder)
     assert base_of(started, runs) is branch
     assert experiments.is_base(base) and not experiments.is_base(stage)
+
+
+def test_a_stage_is_named_by_the_longest_tag_that_ends_the_run_name():
+    tags = ("estfit", "staged", "redraw", "redraw_staged")
+    assert experiments.stage_tag("active_redraw_staged_s0", tags) == "redraw_staged"
+    assert experiments.stage_tag("active_staged_s2", tags) == "staged"
+    assert experiments.stage_tag("active_roughness_redraw_s1", tags) == "redraw"
+    assert experiments.stage_tag("active_roughness_s1", tags) is None

@@ -22,6 +22,7 @@ import sys
 import time
 import zipfile
 from dataclasses import dataclass, fields, replace
+from collections.abc import Iterable
 from pathlib import Path
 from typing import Any
 
@@ -80,6 +81,13 @@ class Trial:
 def is_base(trial: Trial) -> bool:
     """A base run trains from scratch and is kept only for its curve (its branches keep their own)."""
     return "_base_" in trial.name
+
+
+def stage_tag(name: str, tags: Iterable[str]) -> str | None:
+    """The stage tag that ends a run's name (``active_redraw_staged_s0`` → ``redraw_staged``, the longest
+    that fits, not ``staged``), or None for a run that is not a stage."""
+    rest = name.rsplit("_s", 1)[0]
+    return next((t for t in sorted(tags, key=len, reverse=True) if rest.endswith(f"_{t}")), None)
 
 
 def load_trials(path: str | Path, **common: Any) -> dict[str, Trial]:

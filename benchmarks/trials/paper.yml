@@ -5,7 +5,10 @@
 # staged variants (zoo.train --stage), both partners alike: (i) the policy frozen while the estimator catches
 # up with itself in the loop (1M steps: on the shipped Active-SE the logged held-out friction R² rose from
 # 0.03 to about 0.66 within about 1M steps with the policy frozen), (ii) the estimator frozen while the policy
-# fine-tunes against it (3M steps).
+# fine-tunes against it (3M steps). Then the same pair again with μ redrawn every 2 s within the episode
+# (friction_redraw_s), so that μ changes under the estimator as it does at tile borders: trained with one μ
+# per robot and episode, the staged Active-SE's estimate took many seconds to follow a change of μ (its error
+# 1 s after entering a tile 1.00, after the redraw pair 0.45: benchmarks/results/asmp/resensing/).
 logs: logs/paper
 out: benchmarks/results/asmp/paper
 agents: trained_agents
@@ -25,6 +28,8 @@ variants:                                       # label: env id
 stages:                                         # tag, zoo.train --stage, env steps
   - {tag: estfit, stage: estimator, steps: 1000000}
   - {tag: staged, stage: policy, steps: 3000000}
+  - {tag: redraw, stage: estimator, steps: 1000000, env_kwargs: ["friction_redraw_s:2.0"]}
+  - {tag: redraw_staged, stage: policy, steps: 3000000}   # (the redraw carries on from the stage before)
 staged: [passive, active, active_roughness, active_joint]
 stage_scored_seeds: []     # seeds whose intermediate stage is scored too; walk checks measure it on every seed
 main_loss: {active_roughness: roughness_loss}  # the loss a variant is meant to improve (the median seed's)
