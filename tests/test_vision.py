@@ -2,6 +2,8 @@
 
 import json
 
+from pathlib import Path
+
 import numpy as np
 import pytest
 import torch
@@ -228,8 +230,8 @@ def test_pretraining_without_labels_lowers_its_loss_and_the_evaluation_uses_the_
     assert torch.equal(model.backbone.c1.weight, bb.c1.weight)
 
 
-def test_features_stay_on_disk_and_the_head_trains_from_the_memory_map(tmp_path):
-    from asmp_envs.vision.evaluate import FeatureStore
+def test_features_stay_on_disk_and_the_head_trains_from_the_file(tmp_path):
+    from asmp_envs.vision.features import FeatureRows, FeatureStore
     from asmp_envs.vision.model import column_stats, train_head
 
     rng = np.random.default_rng(0)
@@ -237,19 +239,58 @@ def test_features_stay_on_disk_and_the_head_trains_from_the_memory_map(tmp_path)
     rows = [rng.normal(size=(n, 5)).astype(np.float32) for n in (7, 11, 3)]
     for r in rows:
         store.append(r)
-    mapped = store.array()
-    assert isinstance(mapped, np.memmap) and mapped.shape == (21, 5)
-    np.testing.assert_array_equal(mapped, np.concatenate(rows))
-    mean, std = column_stats(mapped, chunk=4)  # chunked: the same as all at once
-    np.testing.assert_allclose(mean, np.concatenate(rows).mean(0), rtol=1e-6)
-    np.testing.assert_allclose(std, np.concatenate(rows).std(0, ddof=1), rtol=1e-6)
+    stored, every = store.array(), np.concatenate(rows)
+    assert isinstance(stored, FeatureRows) and stored.shape == (21, 5) and len(stored) == 21
+    np.testing.assert_array_equal(np.asarray(stored), every)
+    np.testing.assert_array_equal(stored[3:9], every[3:9])
+    picks = np.array([20, 0, 5, 5, -1])  # any order, repeats, from the end: as numpy indexes
+    np.testing.assert_array_equal(stored[picks], every[picks])
+    assert stored[np.zeros(0, int)].shape == (0, 5) and stored[30:40].shape == (0, 5)
+    for bad in (np.array([21]), np.array([0.5]), slice(0, 10, 2)):
+        with pytest.raises(IndexError):
+            stored[bad]
+    mean, std = column_stats(stored, chunk=4)  # chunked: the same as all at once
+    np.testing.assert_allclose(mean, every.mean(0), rtol=1e-6)
+    np.testing.assert_allclose(std, every.std(0, ddof=1), rtol=1e-6)
     with pytest.raises(ValueError, match="width"):
         store2 = FeatureStore(tmp_path / "g.f32")
         store2.append(np.zeros((2, 3)))
         store2.append(np.zeros((2, 4)))
-    labels = np.where(mapped[:, 0] > 0, 2.5, 0.5)
-    head, losses = train_head(mapped, labels, epochs=30, lr=1e-2)
+    with pytest.raises(ValueError, match="not 22 rows"):
+        FeatureRows(tmp_path / "f.f32", 22, 5)  # a file that does not hold what it is said to
+    labels = np.where(every[:, 0] > 0, 2.5, 0.5)
+    head, losses = train_head(stored, labels, epochs=30, lr=1e-2)
     assert losses[-1] < losses[0]
+    in_memory, _ = train_head(every, labels, epochs=30, lr=1e-2)  # the same head as from an array
+    assert torch.equal(head.linear.weight, in_memory.linear.weight)
+
+
+def test_reading_feature_rows_leaves_no_file_pages_in_the_process(tmp_path):
+    """A memory map kept every page a random minibatch touched resident, so the evaluation's resident
+    size grew with the minutes of data; positional reads leave the pages to the kernel's cache."""
+    import re
+
+    from asmp_envs.vision.features import FeatureStore
+
+    store = FeatureStore(tmp_path / "big.f32")
+    for _ in range(16):
+        store.append(np.ones((16384, 64), np.float32))  # 64 MB
+    stored = store.array()
+
+    def rss_file_kb() -> int:
+        status = Path("/proc/self/status").read_text()
+        return int(re.search(r"RssFile:\s+(\d+)", status).group(1))
+
+    def grown_kb(rows) -> int:
+        before = rss_file_kb()
+        rng = np.random.default_rng(0)
+        for _ in range(200):  # 200 minibatches of 64 random rows
+            assert np.asarray(rows[rng.integers(0, len(rows), 64)]).sum() == 64 * 64
+        return rss_file_kb() - before
+
+    mapped = np.memmap(store.path, dtype=np.float32, mode="r", shape=stored.shape)
+    assert grown_kb(mapped) > 16 * 1024  # the memory map's way: most of the file's pages resident
+    assert grown_kb(stored) < 4 * 1024
 
 
 def test_a_camera_close_to_the_ground_sees_it_in_a_full_size_world():

@@ -29,6 +29,7 @@ from tqdm import tqdm
 
 from asmp_envs.commands import recorded_command, shown_path
 from asmp_envs.vision.dataset import TraversalDataset
+from asmp_envs.vision.features import FeatureRows, FeatureStore
 from asmp_envs.vision.labels import dataset_world, frame_labels
 from asmp_envs.vision.model import (
     ConvBackbone,
@@ -43,32 +44,6 @@ from asmp_envs.vision.model import (
 KINDS = ("footprint", "dense")  # label pixels at the robot's footprints; ground pixels anywhere (the ceiling)
 
 
-class FeatureStore:
-    """Rows of float32 features appended to a file and read back memory-mapped, so that what
-    ``gather`` collects stays on disk: memory grows with neither the minutes of data nor the
-    number of labellers."""
-
-    def __init__(self, path: Path) -> None:
-        self.path = path
-        self._file = open(path, "wb")  # closed by array()
-        self.rows, self.width = 0, 0
-
-    def append(self, rows: np.ndarray) -> None:
-        rows = np.ascontiguousarray(rows, dtype=np.float32)
-        if self.rows and rows.shape[1] != self.width:
-            raise ValueError(f"{self.path}: rows of width {rows.shape[1]}, the store holds {self.width}")
-        self.width = rows.shape[1]
-        self._file.write(rows.tobytes())
-        self.rows += len(rows)
-
-    def array(self) -> np.ndarray:
-        """The rows so far, (K, C), memory-mapped read-only."""
-        self._file.close()
-        if self.rows == 0:
-            return np.zeros((0, self.width), np.float32)
-        return np.memmap(self.path, dtype=np.float32, mode="r", shape=(self.rows, self.width))
-
-
 def gather(
     ds: TraversalDataset,
     backbones: dict[str, torch.nn.Module],
@@ -76,8 +51,8 @@ def gather(
     per_frame: int = 256,
     seed: int = 0,
     show: bool = True,
-) -> dict[str, dict[str, np.ndarray]]:
-    """Features (per backbone, memory-mapped files in ``scratch``) and labels of sampled label pixels
+) -> dict[str, dict[str, np.ndarray | FeatureRows]]:
+    """Features (per backbone, ``FeatureRows`` of files in ``scratch``) and labels of sampled label pixels
     and of sampled ground pixels. Shards are read one at a time."""
     rng = np.random.default_rng(seed)
     world = dataset_world(ds.manifest)
@@ -104,7 +79,9 @@ def gather(
             for name, net in backbones.items():
                 for kind, (r, c) in picks.items():
                     stores[kind][name].append(features_at(net, shard["rgb"][f], r, c))
-    result = {kind: {k: np.concatenate(v) if v else np.zeros(0) for k, v in d.items()} for kind, d in out.items()}
+    result: dict[str, dict[str, np.ndarray | FeatureRows]] = {
+        kind: {k: np.concatenate(v) if v else np.zeros(0) for k, v in d.items()} for kind, d in out.items()
+    }
     for kind, by_backbone in stores.items():
         result[kind].update({name: store.array() for name, store in by_backbone.items()})
     return result

@@ -20,6 +20,7 @@ from torch.nn import functional as F
 
 from asmp_envs.checkpoints import safe_torch_load
 from asmp_envs.vision.bins import FRICTION_BIN_CENTERS, FRICTION_BIN_EDGES
+from asmp_envs.vision.features import FeatureRows
 
 NUM_BINS = len(FRICTION_BIN_CENTERS)
 
@@ -127,9 +128,9 @@ class FrictionHead(nn.Module):
         return self.linear((feats - self.mean) / self.std)
 
 
-def column_stats(x: np.ndarray, chunk: int = 65536) -> tuple[np.ndarray, np.ndarray]:
+def column_stats(x: np.ndarray | FeatureRows, chunk: int = 65536) -> tuple[np.ndarray, np.ndarray]:
     """Mean and (unbiased) standard deviation of every column of (K, C) rows, read ``chunk`` rows at a
-    time: ``x`` may be a memory-mapped file larger than memory."""
+    time: ``x`` may be rows of a file larger than memory."""
     n = len(x)
     total = np.zeros(x.shape[1])
     for start in range(0, n, chunk):
@@ -142,7 +143,7 @@ def column_stats(x: np.ndarray, chunk: int = 65536) -> tuple[np.ndarray, np.ndar
 
 
 def train_head(
-    feats: np.ndarray,
+    feats: np.ndarray | FeatureRows,
     labels: np.ndarray,
     epochs: int = 20,
     batch_size: int = 64,
@@ -151,7 +152,7 @@ def train_head(
 ) -> tuple[FrictionHead, list[float]]:
     """Fit the head with cross-entropy on (K, C) features and their μ labels; per-epoch mean loss.
 
-    ``feats`` may be memory-mapped (``vision.evaluate`` keeps them on disk): only a minibatch of
+    ``feats`` may be ``FeatureRows`` (``vision.evaluate`` keeps them on disk): only a minibatch of
     rows is in memory at a time."""
     if len(feats) != len(labels) or len(feats) == 0:
         raise ValueError(f"need as many labels as features (> 0), got {len(feats)} and {len(labels)}")
