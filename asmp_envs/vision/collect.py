@@ -22,6 +22,7 @@ import mujoco
 import numpy as np
 from tqdm import tqdm
 
+from asmp_envs.commands import shown_path
 from asmp_envs.vision.dataset import FORMAT, SEG_ROBOT, SEG_SKY, write_manifest, write_shard
 
 DEFAULT_TYPES = ("ice", "gravel", "brick", "grass")  # the paper's simulated experiment
@@ -215,7 +216,7 @@ def collect(
     frames_per_episode = steps // every
     episodes = max(1, math.ceil(minutes * 60 * fps / (robots * frames_per_episode)))
     manifest: dict[str, Any] = {
-        "format": FORMAT, "camera": camera, "fps": fps, "dt": task.dt, "agent": str(getattr(agent, "model_path", "")),
+        "format": FORMAT, "camera": camera, "fps": fps, "dt": task.dt, "agent": shown_path(getattr(agent, "model_path", "")),
         "world": {"layout": layout, "tile_size": tile_size, "types": list(types), "world_seed": world_seed},
         "estimator_history_s": agent.estimation.history_length * task.dt if agent.estimation else None,
         "shards": [],
