@@ -42,6 +42,9 @@ def main(argv: list[str] | None = None) -> dict:
     p.add_argument("--seconds", type=float, default=10.0)
     p.add_argument("--seed", type=int, default=777)
     p.add_argument("--out", type=Path, required=True)
+    p.add_argument("--stochastic", action="store_true",
+                   help="sample the policy's actions, as the training rollouts that fit the estimator do "
+                        "(default: deterministic, as every evaluation acts)")  # fmt: skip
     args = p.parse_args(argv)
     torch.set_num_threads(1)
     agent = load_agent(args.agent)
@@ -51,17 +54,18 @@ def main(argv: list[str] | None = None) -> dict:
     h = est_env.cfg.history_length
     steps = int(round(args.seconds / task.dt))
     n = args.robots
-    rec = {k: np.zeros((steps, n), np.float32) for k in ("est", "target", "trunk", "cmd", "speed")}
+    rec = {k: np.zeros((steps, n), np.float32) for k in ("est", "target", "trunk", "cmd", "speed", "est_mu", "mu")}
     since_reset = np.zeros(n, int)
     age = np.zeros((steps, n), int)
     obs = env.reset()
     for t in tqdm(range(steps), desc="rollout"):
-        actions, _ = agent.model.predict(obs, deterministic=True)
+        actions, _ = agent.model.predict(obs, deterministic=not args.stochastic)
         rec["cmd"][t] = np.linalg.norm(task.command[:, :2], axis=1)
         obs, _, dones, _ = env.step(actions)
         info = base.last_info
         rec["est"][t] = info["estimate"][:, 1]
         rec["target"][t] = info["estimation_target"][:, 1]
+        rec["est_mu"][t], rec["mu"][t] = info["estimate"][:, 0], info["estimation_target"][:, 0]
         rec["trunk"][t] = task.tile_roughness[info["trunk_tile"]]
         rec["speed"][t] = np.linalg.norm(info["base_lin_vel"][:, :2], axis=1)
         since_reset += 1
@@ -102,11 +106,13 @@ def main(argv: list[str] | None = None) -> dict:
             per_level[f"{100 * level:g} cm"] = {"steps": int(sel.sum()), "mean_estimate_cm": mean}
     result = {
         "agent": shown_path(args.agent), "robots": n, "seconds": args.seconds, "history_length": h,
+        "actions": "sampled (as in training)" if args.stochastic else "deterministic (as in evaluation)",
         "scores": rows,
         "heldout_like_r2_per_rollout": {"mean": float(np.nanmean(batches)), "min": float(np.nanmin(batches)),
                                         "max": float(np.nanmax(batches)), "rollouts": len(batches)},
         "r2_pooled_history_full": rows["history full (the first 30 steps of an episode left out)"]["r2"],
         "tile_level_predictor_r2": r2(trunk[full], target[full]),
+        "friction_r2_history_full": r2(rec["est_mu"][full], rec["mu"][full]),  # the same steps, the other target
         "fraction_of_full_histories_spanning_a_border": float(changed[full].mean()),
         "mean_estimate_by_level_one_level_windows": per_level,
         "command": recorded_command("benchmarks/asmp_roughness_diagnosis.py", argv).replace("-m ", "", 1),

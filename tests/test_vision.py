@@ -30,7 +30,9 @@ def dataset(agent, tmp_path_factory):
 def test_collection_writes_a_numpy_readable_chunked_data_set(dataset):
     manifest = json.loads((dataset / "manifest.json").read_text())
     assert manifest["camera"]["model"] == "perspective" and len(manifest["shards"]) == 2
-    assert manifest["agent"] == "trained_agents/ppo/ASMP-Go1-Passive-v0_1/ASMP-Go1-Passive-v0.zip"  # as in the repository
+    assert (
+        manifest["agent"] == "trained_agents/ppo/ASMP-Go1-Passive-v0_1/ASMP-Go1-Passive-v0.zip"
+    )  # as in the repository
     with np.load(dataset / manifest["shards"][0]["file"]) as z:  # NumPy alone reads it
         rgb, seg, steps = z["rgb"], z["seg"], z["frame_step"]
         assert rgb.shape[1:] == (240, 320, 3) and rgb.dtype == np.uint8
