@@ -99,8 +99,8 @@ def plan(
 ) -> list[Trial]:
     """Every run in the order it trains: per seed, the Passive-SE base, its four branches, then
     No-SE's base and branch; then the stages of ``staged`` variants' branches, seed by seed
-    (``stages``: (tag, zoo stage, steps, env kwargs), ``STAGES`` unless given; the policy stages are scored on every seed,
-    the estimator stages on ``scored_seeds`` only). ``env_kwargs`` / ``params`` go to every run
+    (``stages``: (tag, zoo stage, steps, env kwargs), ``STAGES`` unless given; the policy stages are
+    scored on every seed, the estimator stages on ``scored_seeds`` only). ``env_kwargs`` / ``params`` go to every run
     (the tests shrink it)."""
     runs, stage_runs = [], []
     common = dict(logs=logs, out=out, walk_checks=check_every, params=params)

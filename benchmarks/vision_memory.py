@@ -39,8 +39,9 @@ def collect(out: Path, minutes: float, world_seed: int, seed: int, robots: int, 
 
 
 def _status_kb(pid: int) -> dict[str, int]:
-    """Resident memory of a live process from ``/proc/<pid>/status`` (kB): its anonymous part (what the process allocated) and its file-backed part (pages of mapped files, here the
-    memory-mapped features, which the kernel may drop and read again)."""
+    """Resident memory of a live process from ``/proc/<pid>/status`` (kB): its anonymous part (what
+    the process allocated) and its file-backed part (pages of files it maps, which the kernel may
+    drop and read again)."""
     try:
         lines = Path(f"/proc/{pid}/status").read_text().splitlines()
     except OSError:

@@ -1,7 +1,6 @@
 """Vision: traversal collection, its on-disk format, and the labels projected into the frames."""
 
 import json
-
 from pathlib import Path
 
 import numpy as np
@@ -207,6 +206,17 @@ def test_vision_evaluation_runs_end_to_end_at_a_tiny_size(dataset, tmp_path):
         assert np.allclose(confusion.sum(1)[:1], 1.0, atol=5e-4 * confusion.shape[1])
     assert (tmp_path / "vision.json").is_file() and (tmp_path / "predictions_oracle.png").is_file()
     assert result["inference_images_per_s_320x240"] > 0
+    for row in result["rows"].values():  # the mean prediction on each type's pixels, where the type is seen
+        means = [m for m in row["mean_prediction_by_type"].values() if m is not None]
+        assert means and all(0.0 < m < 4.0 for m in means)
+    # the saved heads scored again on the test set: the same scores, without training
+    again = evaluate.main(["--rescore", "--test", str(dataset), "--out", str(tmp_path)])
+    for name, row in result["rows"].items():
+        assert again["rows"][name]["rmse"] == pytest.approx(row["rmse"], rel=1e-5)
+        assert again["rows"][name]["mean_prediction_by_type"] == pytest.approx(row["mean_prediction_by_type"], rel=1e-5)
+    assert json.loads((tmp_path / "vision.json").read_text())["rescore_command"].startswith("python -m")
+    with pytest.raises(ValueError, match="scored on"):
+        evaluate.rescore(tmp_path, tmp_path / "elsewhere")
 
 
 @pytest.mark.slow

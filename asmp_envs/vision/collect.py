@@ -216,7 +216,8 @@ def collect(
     frames_per_episode = steps // every
     episodes = max(1, math.ceil(minutes * 60 * fps / (robots * frames_per_episode)))
     manifest: dict[str, Any] = {
-        "format": FORMAT, "camera": camera, "fps": fps, "dt": task.dt, "agent": shown_path(getattr(agent, "model_path", "")),
+        "format": FORMAT, "camera": camera, "fps": fps, "dt": task.dt,
+        "agent": shown_path(getattr(agent, "model_path", "")),
         "world": {"layout": layout, "tile_size": tile_size, "types": list(types), "world_seed": world_seed},
         "estimator_history_s": agent.estimation.history_length * task.dt if agent.estimation else None,
         "shards": [],

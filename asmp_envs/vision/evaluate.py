@@ -37,6 +37,7 @@ from asmp_envs.vision.model import (
     RGBBackbone,
     features_at,
     load_backbone,
+    load_model,
     save_model,
     train_head,
 )
@@ -96,12 +97,14 @@ def walked_tiles(ds: TraversalDataset) -> set[int]:
 
 
 def score(model: FrictionModel, ds: TraversalDataset, type_mus: dict[str, float], frames_every: int = 1) -> dict:
-    """RMSE over ground pixels, over never-walked tiles, and the per-type confusion."""
+    """RMSE over ground pixels, over never-walked tiles, the per-type confusion and the mean
+    prediction on each type's pixels."""
     walked = walked_tiles(ds)
     names = list(type_mus)
     mus = np.array([type_mus[n] for n in names])
     sq_all, n_all, sq_new, n_new = 0.0, 0, 0.0, 0
     confusion = np.zeros((len(names), len(names)))
+    pred_sum = np.zeros(len(names))
     for shard in ds.shards():
         for f in range(0, len(shard["frame_step"]), frames_every):
             seg = shard["seg"][f]
@@ -117,13 +120,17 @@ def score(model: FrictionModel, ds: TraversalDataset, type_mus: dict[str, float]
             t_idx = np.abs(true[:, None] - mus[None]).argmin(1)
             p_idx = np.abs(pred[:, None] - mus[None]).argmin(1)
             np.add.at(confusion, (t_idx, p_idx), 1)
-    confusion /= np.maximum(confusion.sum(1, keepdims=True), 1)
+            np.add.at(pred_sum, t_idx, pred)
+    counts = confusion.sum(1)
+    mean_pred = {n: float(pred_sum[i] / counts[i]) if counts[i] else None for i, n in enumerate(names)}
+    confusion /= np.maximum(counts[:, None], 1)
     return {
         "rmse": float(np.sqrt(sq_all / max(n_all, 1))),
         "rmse_never_walked": float(np.sqrt(sq_new / n_new)) if n_new else None,
         "pixels": n_all,
         "pixels_never_walked": n_new,
         "confusion": {"types": names, "rows_true_cols_predicted": confusion.round(3).tolist()},
+        "mean_prediction_by_type": mean_pred,
     }
 
 
@@ -280,15 +287,43 @@ def run(
     return result
 
 
+def rescore(out: Path, test: Path) -> dict[str, Any]:
+    """Score the heads an evaluation saved (``<out>/model_<row>.pt``) on ``test`` again with ``score``,
+    updating their rows of ``<out>/vision.json`` (its overhead scores kept): for measures added
+    after the heads were trained, without training them again."""
+    path = out / "vision.json"
+    if not path.is_file():
+        raise FileNotFoundError(f"{path}: no evaluation to score again")
+    result = json.loads(path.read_text())
+    if shown_path(test) != result["test_set"]:
+        raise ValueError(f"{path} was scored on {result['test_set']}, not {shown_path(test)}")
+    test_ds = TraversalDataset(test)
+    from asmp_envs.sim.terrain import TERRAIN_TYPES
+
+    type_mus = {name: TERRAIN_TYPES[name].friction for name in test_ds.manifest["world"]["types"]}
+    for name, row in result["rows"].items():
+        row.update(score(load_model(out / f"model_{name}.pt"), test_ds, type_mus))
+    return result
+
+
 def main(argv: list[str] | None = None) -> dict:
     p = argparse.ArgumentParser(description=__doc__.split("\n\n")[0])
-    p.add_argument("--train", nargs="+", required=True, help="name=dataset_dir, one per labeller")
+    p.add_argument("--train", nargs="+", help="name=dataset_dir, one per labeller")
     p.add_argument("--test", type=Path, required=True)
     p.add_argument("--out", type=Path, default=Path("vision_evaluation"))
     p.add_argument("--per-frame", type=int, default=256, help="label pixels sampled per frame")
     p.add_argument("--epochs", type=int, default=20)
     p.add_argument("--backbone", type=Path, default=None, help="a backbone file (default: random ConvBackbone)")
+    p.add_argument("--rescore", action="store_true",
+                   help="score the heads saved in --out on --test again (no training), in vision.json")  # fmt: skip
     args = p.parse_args(argv)
+    if args.rescore:
+        result = rescore(args.out, args.test)
+        result["rescore_command"] = recorded_command("asmp_envs.vision.evaluate", argv)
+        (args.out / "vision.json").write_text(json.dumps(result, indent=2) + "\n")
+        return result
+    if not args.train:
+        p.error("--train is required (or --rescore)")
     sets = {}
     for item in args.train:
         if "=" not in item:
