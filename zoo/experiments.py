@@ -21,8 +21,8 @@ import subprocess
 import sys
 import time
 import zipfile
-from dataclasses import dataclass, fields, replace
 from collections.abc import Iterable
+from dataclasses import dataclass, fields, replace
 from pathlib import Path
 from typing import Any
 
