@@ -246,6 +246,13 @@ def _heads_of(name: str, first: bool, data: dict, ds: TraversalDataset, result: 
     return heads
 
 
+def type_frictions(ds: TraversalDataset) -> dict[str, float]:
+    """The μ of each terrain type of a data set's world, in the world's order."""
+    from asmp_envs.sim.terrain import TERRAIN_TYPES
+
+    return {name: TERRAIN_TYPES[name].friction for name in ds.manifest["world"]["types"]}
+
+
 def run(
     train_sets: dict[str, Path], test: Path, out: Path, per_frame: int = 256, epochs: int = 20,
     backbone: Path | None = None,
@@ -257,9 +264,7 @@ def run(
     conv = load_backbone(backbone) if backbone is not None else ConvBackbone(seed=0).eval()
     backbones = {"conv": conv, "rgb": RGBBackbone()}
     conv_name = str(backbone) if backbone is not None else "conv"
-    from asmp_envs.sim.terrain import TERRAIN_TYPES
-
-    type_mus = {name: TERRAIN_TYPES[name].friction for name in test_ds.manifest["world"]["types"]}
+    type_mus = type_frictions(test_ds)
     views = overhead_views(test_ds)
     result: dict[str, Any] = {
         "train_sets": {k: shown_path(v) for k, v in train_sets.items()},
@@ -298,9 +303,7 @@ def rescore(out: Path, test: Path) -> dict[str, Any]:
     if shown_path(test) != result["test_set"]:
         raise ValueError(f"{path} was scored on {result['test_set']}, not {shown_path(test)}")
     test_ds = TraversalDataset(test)
-    from asmp_envs.sim.terrain import TERRAIN_TYPES
-
-    type_mus = {name: TERRAIN_TYPES[name].friction for name in test_ds.manifest["world"]["types"]}
+    type_mus = type_frictions(test_ds)
     for name, row in result["rows"].items():
         row.update(score(load_model(out / f"model_{name}.pt"), test_ds, type_mus))
     return result
