@@ -9,6 +9,12 @@ histories that span a tile border, standing or slow commands, the first steps of
 and the held-out score as the training log computes it (R² over one rollout's held-out robots)
 against R² pooled over all steps. Also the R² a perfect tile-level predictor would get against
 the per-step target (how much of the target no estimator can know from its history).
+
+With ``--refit H ...``: whether the information is in the data at all. The observations the
+estimator saw are kept, and a fresh estimator of the same shape is fitted offline on them (the
+refit of ``zoo.evaluate_estimation``: robots ``i % 5 == 0`` held out, 30 epochs, cosine schedule)
+with a history of each H steps; it is scored on the held-out robots' full histories, beside the
+concurrent estimator on the same steps.
 """
 
 from __future__ import annotations
@@ -24,6 +30,8 @@ from tqdm import tqdm
 from asmp_envs.agents import load_agent
 from asmp_envs.commands import recorded_command, shown_path
 from asmp_envs.envs.vector import batched_base
+from asmp_envs.estimation.refit import refit
+from asmp_envs.estimation.rollouts import Rollout
 from asmp_envs.estimation.training import find_estimator_env
 
 ROOT = Path(__file__).resolve().parent.parent
@@ -33,6 +41,51 @@ DEFAULT = ROOT / "trained_agents" / "ppo" / "ASMP-Go1-Active-v0_1"
 def r2(pred: np.ndarray, target: np.ndarray) -> float:
     var = target.var()
     return float(1 - np.mean((pred - target) ** 2) / var) if len(target) > 1 and var > 0 else float("nan")
+
+
+class ObservationRecorder:
+    """Keeps the observation each step pushes into the estimator's history, and its target (the
+    estimator wrapper calls ``record`` before it resets the robots whose episode ended)."""
+
+    def __init__(self) -> None:
+        self.obs: list[np.ndarray] = []
+        self.target: list[np.ndarray] = []
+
+    def record(self, history: np.ndarray, target: np.ndarray, invalid: np.ndarray) -> None:
+        self.obs.append(history[:, -1].copy())
+        self.target.append(target.astype(np.float32))
+
+
+def offline_fits(
+    rec: ObservationRecorder,
+    age: np.ndarray,
+    concurrent: np.ndarray,
+    lengths: list[int],
+    hidden_sizes: tuple[int, ...],
+    seed: int,
+) -> dict[str, dict]:
+    """A fresh estimator per history length fitted on the recorded steps; held-out scores."""
+    obs, target = np.stack(rec.obs), np.stack(rec.target)
+    t, n = age.shape
+    test = np.arange(n) % 5 == 0  # refit's held-out robots
+    out = {}
+    for h in lengths:
+        valid = age >= h  # h observations of this episode behind the step
+        zeros = np.zeros((t, n), np.float32)
+        roll = Rollout("tiled", np.full(n, np.nan), np.full(n, np.nan), obs, target, target, valid, valid,
+                       zeros, zeros, zeros, zeros, np.zeros(n, bool))  # fmt: skip
+        fit = refit([roll], h, hidden_sizes, stride=2, seed=seed)
+        sel = valid & test[None]
+        out[f"history {h} steps ({h * 0.02:g} s)"] = {
+            "refit_r2_roughness": fit["tiled"]["r2_roughness"], "refit_r2_friction": fit["tiled"]["r2_friction"],
+            "refit_roughness_loss": fit["tiled"]["roughness_loss"],
+            "refit_friction_loss": fit["tiled"]["friction_loss"],
+            "concurrent_r2_roughness_same_steps": r2(concurrent[sel][:, 1], target[sel][:, 1]),
+            "concurrent_r2_friction_same_steps": r2(concurrent[sel][:, 0], target[sel][:, 0]),
+            "samples": fit["samples"], "best_epoch": fit["best_epoch"], "epochs": fit["epochs"],
+        }  # fmt: skip
+        print(h, json.dumps(out[f"history {h} steps ({h * 0.02:g} s)"]), flush=True)
+    return out
 
 
 def main(argv: list[str] | None = None) -> dict:
@@ -45,6 +98,14 @@ def main(argv: list[str] | None = None) -> dict:
     p.add_argument("--stochastic", action="store_true",
                    help="sample the policy's actions, as the training rollouts that fit the estimator do "
                         "(default: deterministic, as every evaluation acts)")  # fmt: skip
+    p.add_argument(
+        "--refit",
+        type=int,
+        nargs="*",
+        default=[],
+        metavar="H",
+        help="also fit a fresh estimator offline on the recorded steps with each history length H",
+    )
     args = p.parse_args(argv)
     torch.set_num_threads(1)
     agent = load_agent(args.agent)
@@ -57,6 +118,10 @@ def main(argv: list[str] | None = None) -> dict:
     rec = {k: np.zeros((steps, n), np.float32) for k in ("est", "target", "trunk", "cmd", "speed", "est_mu", "mu")}
     since_reset = np.zeros(n, int)
     age = np.zeros((steps, n), int)
+    recorder = ObservationRecorder()
+    if args.refit:
+        est_env.recorder = recorder
+    estimates = np.zeros((steps, n, 7), np.float32)
     obs = env.reset()
     for t in tqdm(range(steps), desc="rollout"):
         actions, _ = agent.model.predict(obs, deterministic=not args.stochastic)
@@ -64,6 +129,7 @@ def main(argv: list[str] | None = None) -> dict:
         obs, _, dones, _ = env.step(actions)
         info = base.last_info
         rec["est"][t] = info["estimate"][:, 1]
+        estimates[t] = info["estimate"]
         rec["target"][t] = info["estimation_target"][:, 1]
         rec["est_mu"][t], rec["mu"][t] = info["estimate"][:, 0], info["estimation_target"][:, 0]
         rec["trunk"][t] = task.tile_roughness[info["trunk_tile"]]
@@ -117,6 +183,10 @@ def main(argv: list[str] | None = None) -> dict:
         "mean_estimate_by_level_one_level_windows": per_level,
         "command": recorded_command("benchmarks/asmp_roughness_diagnosis.py", argv).replace("-m ", "", 1),
     }  # fmt: skip
+    if args.refit:
+        torch.set_num_threads(2)
+        result["offline_fit"] = offline_fits(recorder, age, estimates, args.refit, agent.estimator.hidden_sizes,
+                                             args.seed)  # fmt: skip
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=1) + "\n")
     print(json.dumps({k: v for k, v in result.items() if k != "command"}, indent=1))

@@ -7,10 +7,11 @@ Passive-SE (kept in ``--data``; an existing one is reused) and a 1.2-minute test
 ``python -m asmp_envs.vision.evaluate`` with that many labellers (the same set given under
 several names) in a fresh process; it records the evaluation's peak resident memory
 (``ru_maxrss`` of the child) and wall clock. The evaluation keeps features on disk
-(memory-mapped) and reads shards one at a time, so neither the minutes nor the number of
-labellers should raise what it allocates (its anonymous resident memory). ``ru_maxrss`` also counts
-the pages of those files while they are mapped and read, which the kernel reclaims when memory is
-short; the two parts are recorded apart.
+(``asmp_envs.vision.features``), reads shards one at a time and the heads' minibatches with
+positional reads, so neither the minutes nor the number of labellers should raise its resident
+memory. ``ru_maxrss`` would also count the pages of files the process maps (they stay resident in
+it once read, until the kernel reclaims them), so the anonymous (allocated) and file-backed parts
+are recorded apart.
 """
 
 from __future__ import annotations
@@ -106,7 +107,7 @@ def main(argv: list[str] | None = None) -> dict:
         "rows": rows,
         "data": shown_path(args.data.resolve()),
         "peak_rss": "ru_maxrss of the evaluation process, MB; peak_anon_rss / peak_file_rss: the peaks of its "
-        "RssAnon (allocated) and RssFile (pages of mapped files: the memory-mapped features) in "
+        "RssAnon (allocated) and RssFile (pages of files mapped into the process) in "
         "/proc/<pid>/status, sampled every 0.2 s",
         "resource_limit_note": f"RLIMIT_AS {resource.getrlimit(resource.RLIMIT_AS)}",
         "command": recorded_command("benchmarks/vision_memory.py", argv).replace("-m ", "", 1),

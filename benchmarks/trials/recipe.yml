@@ -613,3 +613,38 @@ trials:
   before: +10M passive_base_s1, +5M active_s1, +1M active_estfit_s1, +3M active_staged_s1, +1M active_redraw_s1
   seed: 1
   walk_checks: 1000000
+# The falls lever (issue goal 2) on seed 2, where the redraw pair fell most (Active-SE 17 of 1152 robots
+# on μ >= 0.5 against Passive-SE's 1, all on the 4 cm world): legged_gym's terrain curriculum
+# (terrain_curriculum: bands of rising roughness, a robot promoted when it walked more than 4 m, demoted
+# when it walked less than half its commanded distance) in 3M more steps of the policy stage, both partners
+# alike, from the committed redraw_staged runs of benchmarks/asmp_paper.py.
+- name: passive_curriculum_s2
+  env: ASMP-Go1-Passive-v0
+  warm_start: logs/paper/passive_redraw_staged_s2/ppo/ASMP-Go1-Passive-v0_1
+  steps: 3000000
+  stage: policy
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - terrain_curriculum:True
+  what: passive_redraw_staged_s2, then 3M steps of policy stage on the terrain curriculum
+  before: +10M passive_base_s2, +5M passive_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged
+  seed: 2
+  walk_checks: 1000000
+- name: active_curriculum_s2
+  env: ASMP-Go1-Active-v0
+  partner: passive_curriculum_s2
+  warm_start: logs/paper/active_redraw_staged_s2/ppo/ASMP-Go1-Active-v0_1
+  steps: 3000000
+  stage: policy
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - terrain_curriculum:True
+  what: active_redraw_staged_s2, then 3M steps of policy stage on the terrain curriculum
+  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged
+  seed: 2
+  walk_checks: 1000000
