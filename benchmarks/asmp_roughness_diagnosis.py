@@ -61,22 +61,25 @@ def offline_fits(
     age: np.ndarray,
     concurrent: np.ndarray,
     lengths: list[int],
+    schedules: list[str],
     hidden_sizes: tuple[int, ...],
     seed: int,
 ) -> dict[str, dict]:
-    """A fresh estimator per history length fitted on the recorded steps; held-out scores."""
+    """A fresh estimator per history length and learning-rate schedule (refit's cosine, or constant as
+    the concurrent trainer's) fitted on the recorded steps; held-out scores."""
     obs, target = np.stack(rec.obs), np.stack(rec.target)
     t, n = age.shape
     test = np.arange(n) % 5 == 0  # refit's held-out robots
     out = {}
-    for h in lengths:
+    for h, schedule in ((h, sch) for h in lengths for sch in schedules):
         valid = age >= h  # h observations of this episode behind the step
         zeros = np.zeros((t, n), np.float32)
         roll = Rollout("tiled", np.full(n, np.nan), np.full(n, np.nan), obs, target, target, valid, valid,
                        zeros, zeros, zeros, zeros, np.zeros(n, bool))  # fmt: skip
-        fit = refit([roll], h, hidden_sizes, stride=2, seed=seed)
+        fit = refit([roll], h, hidden_sizes, stride=2, lr_schedule=schedule, seed=seed)
         sel = valid & test[None]
-        out[f"history {h} steps ({h * 0.02:g} s)"] = {
+        key = f"history {h} steps ({h * 0.02:g} s), {schedule} learning rate"
+        out[key] = {
             "refit_r2_roughness": fit["tiled"]["r2_roughness"], "refit_r2_friction": fit["tiled"]["r2_friction"],
             "refit_roughness_loss": fit["tiled"]["roughness_loss"],
             "refit_friction_loss": fit["tiled"]["friction_loss"],
@@ -84,7 +87,7 @@ def offline_fits(
             "concurrent_r2_friction_same_steps": r2(concurrent[sel][:, 0], target[sel][:, 0]),
             "samples": fit["samples"], "best_epoch": fit["best_epoch"], "epochs": fit["epochs"],
         }  # fmt: skip
-        print(h, json.dumps(out[f"history {h} steps ({h * 0.02:g} s)"]), flush=True)
+        print(key, json.dumps(out[key]), flush=True)
     return out
 
 
@@ -106,6 +109,8 @@ def main(argv: list[str] | None = None) -> dict:
         metavar="H",
         help="also fit a fresh estimator offline on the recorded steps with each history length H",
     )
+    p.add_argument("--refit-schedules", nargs="+", default=["cosine"], choices=["cosine", "constant"],
+                   help="learning-rate schedules of the offline fits (default: cosine, as the refit)")  # fmt: skip
     args = p.parse_args(argv)
     torch.set_num_threads(1)
     agent = load_agent(args.agent)
@@ -185,8 +190,9 @@ def main(argv: list[str] | None = None) -> dict:
     }  # fmt: skip
     if args.refit:
         torch.set_num_threads(2)
-        result["offline_fit"] = offline_fits(recorder, age, estimates, args.refit, agent.estimator.hidden_sizes,
-                                             args.seed)  # fmt: skip
+        result["offline_fit"] = offline_fits(
+            recorder, age, estimates, args.refit, args.refit_schedules, agent.estimator.hidden_sizes, args.seed
+        )
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=1) + "\n")
     print(json.dumps({k: v for k, v in result.items() if k != "command"}, indent=1))

@@ -172,3 +172,30 @@ def test_resensing_world_layout_changes_type_at_every_border_and_refuses_bad_inp
     assert len({tuple(r) for r in layout}) > 1
     with pytest.raises(ValueError, match="types"):
         ResensingWorld(types=("ice", "lava"))
+
+
+def test_refit_learning_rate_schedules_cosine_by_default_constant_on_request_and_refuses_others(monkeypatch):
+    import asmp_envs.estimation.refit as refit_module
+
+    r = rollout(StandingAgent(), GRID, 0.02, show_progress=False)
+    seen: dict[str, list[float]] = {}
+    adam = torch.optim.Adam
+
+    class RecordingAdam(adam):  # the learning rate of every step, per fit
+        def step(self, closure=None):
+            seen[current].append(self.param_groups[0]["lr"])
+            return super().step(closure)
+
+    monkeypatch.setattr(refit_module.torch.optim, "Adam", RecordingAdam)
+    results = {}
+    for current in ("cosine", "constant"):
+        seen[current] = []
+        kwargs = {"lr_schedule": current} if current == "constant" else {}  # cosine is the default
+        results[current] = refit_module.refit([r], 5, (32, 16), stride=1, max_epochs=3, show_progress=False, **kwargs)
+    assert seen["constant"] == [1e-3] * len(seen["constant"]) and len(seen["constant"]) >= 3
+    lrs = seen["cosine"]
+    assert len(lrs) == len(seen["constant"]) and lrs[0] == 1e-3 and lrs[-1] < 0.5e-3  # annealed towards 0
+    assert all(b < a for a, b in zip(lrs, lrs[1:], strict=False))
+    assert "constant" in results["constant"]["schedule"] and "cosine" in results["cosine"]["schedule"]
+    with pytest.raises(ValueError, match="lr_schedule"):
+        refit_module.refit([r], 5, (32, 16), lr_schedule="linear", show_progress=False)

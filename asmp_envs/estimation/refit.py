@@ -72,6 +72,7 @@ def refit(
     batch_size: int = 1024,
     learning_rate: float = 1e-3,
     max_grad_norm: float = 1.0,
+    lr_schedule: str = "cosine",
     seed: int = 0,
     show_progress: bool = True,
 ) -> dict[str, Any]:
@@ -85,10 +86,13 @@ def refit(
     at ``max_grad_norm``. An earlier version stopped after 3 epochs without improvement at a
     constant learning rate: on two rollouts of the same agent that differed by 0.3 % its
     validation loss spiked (0.58 -> 1.08) and stopped at epoch 6 in one scoring and ran 40 in the
-    other, and the refit friction loss came out 0.256 against 0.085.
+    other, and the refit friction loss came out 0.256 against 0.085. ``lr_schedule="constant"``
+    keeps the learning rate, as the concurrent estimator's trainer does (for comparison).
     """
     if max_epochs < 1:
         raise ValueError(f"max_epochs must be >= 1, got {max_epochs}")
+    if lr_schedule not in ("cosine", "constant"):
+        raise ValueError(f"lr_schedule must be 'cosine' or 'constant', got {lr_schedule!r}")
     n = rollouts[0].obs.shape[1]
     robots = np.arange(n)
     split = {"train": robots[robots % 5 >= 2], "val": robots[robots % 5 == 1], "test": robots[robots % 5 == 0]}
@@ -99,7 +103,11 @@ def refit(
         est = Estimator(history_length, hidden_sizes)
     opt = torch.optim.Adam(est.parameters(), lr=learning_rate)
     steps_per_epoch = -(-len(data["train"]) // batch_size)
-    schedule = torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=max(max_epochs * steps_per_epoch, 1))
+    schedule: torch.optim.lr_scheduler.LRScheduler = (
+        torch.optim.lr_scheduler.CosineAnnealingLR(opt, T_max=max(max_epochs * steps_per_epoch, 1))
+        if lr_schedule == "cosine"
+        else torch.optim.lr_scheduler.LambdaLR(opt, lambda _: 1.0)
+    )
     scale = est.target_scale
 
     def loss_on(d: Histories) -> float:
@@ -137,8 +145,9 @@ def refit(
         "epochs": len(curve),
         "best_epoch": int(np.argmin(curve)) + 1,
         "validation_curve": curve,
-        "schedule": f"Adam, lr {learning_rate:g} cosine-annealed to 0 over {max_epochs} epochs, "
-        f"grad norm {max_grad_norm:g}",
+        "schedule": f"Adam, lr {learning_rate:g} "
+        + (f"cosine-annealed to 0 over {max_epochs} epochs" if lr_schedule == "cosine" else "constant")
+        + f", grad norm {max_grad_norm:g}",
         "samples": {k: len(v) for k, v in data.items()},
         "hidden_sizes": list(hidden_sizes),
         "history_length": history_length,
