@@ -1,6 +1,6 @@
 """Peak memory and time of the vision evaluation against the minutes of training data.
 
-    python benchmarks/vision_memory.py --rows 5x1 15x1 --data ../data --out benchmarks/results/vision/memory.json
+    python benchmarks/vision_memory.py --rows 5x1 5x2 15x1 --data ../data --out benchmarks/results/vision/memory.json
 
 Each row ``MINUTESxLABELLERS``: a training set of that many minutes collected with the shipped
 Passive-SE (kept in ``--data``; an existing one is reused) and a 1.2-minute test set, then

@@ -40,7 +40,8 @@ class FeatureRows:
     process's memory. (A memory map kept every page that a random minibatch touched resident, and
     one row's read mapped about 0.5 MB of the file, so the evaluation's resident size grew with the
     minutes of data: 0.95 GB at 5 minutes, 1.64 GB at 15, of which 0.53 and 1.20 GB mapped file
-    pages.) Takes a slice of rows or an array of row indices, as ``train_head`` and ``column_stats`` read them."""
+    pages; with these reads 0.73 and 0.74 GB, benchmarks/results/vision/memory.json.) Takes a slice of
+    rows or an array of row indices, as ``train_head`` and ``column_stats`` read them."""
 
     dtype = np.dtype(np.float32)
 
