@@ -95,7 +95,7 @@ def main(argv: list[str] | None = None) -> dict:
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("--agent", type=Path, default=DEFAULT)
     p.add_argument("--robots", type=int, default=256)
-    p.add_argument("--seconds", type=float, default=10.0)
+    p.add_argument("--seconds", type=float, default=10.0, help="at least 1.04 s")
     p.add_argument("--seed", type=int, default=777)
     p.add_argument("--out", type=Path, required=True)
     p.add_argument("--stochastic", action="store_true",
@@ -111,14 +111,37 @@ def main(argv: list[str] | None = None) -> dict:
     )
     p.add_argument("--refit-schedules", nargs="+", default=["cosine"], choices=["cosine", "constant"],
                    help="learning-rate schedules of the offline fits (default: cosine, as the refit)")  # fmt: skip
+    p.add_argument(
+        "--command-vx",
+        type=float,
+        default=None,
+        metavar="VX",
+        help="command every robot VX m/s forward, as the evaluation grid does (default: the agent's sampled commands)",
+    )
+    p.add_argument("--tile-size", type=float, default=None, metavar="M",
+                   help="tiles of M metres, the world kept at its size (default: the agent's)")  # fmt: skip
     args = p.parse_args(argv)
     torch.set_num_threads(1)
     agent = load_agent(args.agent)
-    env = agent.make_env(args.robots, args.seed, nthread=1)
+    overrides: dict = {}
+    if args.command_vx is not None:
+        overrides["command"] = (args.command_vx, 0.0, 0.0)
+    if args.tile_size is not None:
+        cfg = agent.task_kwargs
+        size = float(cfg.get("tile_size", 2.0))
+        for key in ("tile_rows", "tile_cols"):
+            tiles = int(cfg.get(key, 16)) * size / args.tile_size
+            if tiles != int(tiles) or tiles < 1:
+                raise SystemExit(f"--tile-size {args.tile_size} does not divide the world ({key} of {size} m tiles)")
+            overrides[key] = int(tiles)
+        overrides["tile_size"] = args.tile_size
+    env = agent.make_env(args.robots, args.seed, nthread=1, **overrides)
     base, est_env = batched_base(env), find_estimator_env(env)
     task = base.task
     h = est_env.cfg.history_length
     steps = int(round(args.seconds / task.dt))
+    if steps < h + 22:
+        raise SystemExit(f"--seconds {args.seconds} is too short: it needs {h + 22} steps ({(h + 22) * task.dt:g} s)")
     n = args.robots
     rec = {k: np.zeros((steps, n), np.float32) for k in ("est", "target", "trunk", "cmd", "speed", "est_mu", "mu")}
     since_reset = np.zeros(n, int)
@@ -177,6 +200,7 @@ def main(argv: list[str] | None = None) -> dict:
             per_level[f"{100 * level:g} cm"] = {"steps": int(sel.sum()), "mean_estimate_cm": mean}
     result = {
         "agent": shown_path(args.agent), "robots": n, "seconds": args.seconds, "history_length": h,
+        "task_overrides": overrides,
         "actions": "sampled (as in training)" if args.stochastic else "deterministic (as in evaluation)",
         "scores": rows,
         "heldout_like_r2_per_rollout": {"mean": float(np.nanmean(batches)), "min": float(np.nanmin(batches)),
