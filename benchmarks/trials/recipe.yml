@@ -648,3 +648,28 @@ trials:
   before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged
   seed: 2
   walk_checks: 1000000
+# The roughness lever the offline fits point to (benchmarks/results/asmp/roughness_offline_fit*.json: on the
+# training distribution a fresh fit finds no roughness in the histories, R² −0.05; with forward commands,
+# deterministic actions and 8 m tiles it finds R² 0.56): an estimator stage (policy frozen) whose rollouts
+# have the grid's forward command and 8 m tiles (actions still sampled), from the shipped Active-SE.
+- name: active_roughfit_s1
+  env: ASMP-Go1-Active-v0
+  partner: passive_redraw_staged_s1
+  warm_start: benchmarks/results/asmp/recipe/runs/active_redraw_staged_s1/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  what: active_redraw_staged_s1 (the shipped Active-SE), then 1M steps of estimator stage at 1 m/s forward on 8 m tiles
+  before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged
+  seed: 1
+  walk_checks: 1000000
