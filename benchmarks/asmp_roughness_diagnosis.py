@@ -59,7 +59,9 @@ class ObservationRecorder:
 def offline_fits(
     rec: ObservationRecorder,
     age: np.ndarray,
-    concurrent: np.ndarray,
+    concurrent_mu: np.ndarray,
+    concurrent_roughness: np.ndarray,
+    dt: float,
     lengths: list[int],
     schedules: list[str],
     hidden_sizes: tuple[int, ...],
@@ -70,21 +72,22 @@ def offline_fits(
     obs, target = np.stack(rec.obs), np.stack(rec.target)
     t, n = age.shape
     test = np.arange(n) % 5 == 0  # refit's held-out robots
+    zeros = np.zeros((t, n), np.float32)  # the behaviour measures, which the refit does not read
     out = {}
     for h, schedule in ((h, sch) for h in lengths for sch in schedules):
         valid = age >= h  # h observations of this episode behind the step
-        zeros = np.zeros((t, n), np.float32)
-        roll = Rollout("tiled", np.full(n, np.nan), np.full(n, np.nan), obs, target, target, valid, valid,
-                       zeros, zeros, zeros, zeros, np.zeros(n, bool))  # fmt: skip
+        roll = Rollout(name="tiled", robot_mu=np.full(n, np.nan), robot_roughness=np.full(n, np.nan), obs=obs,
+                       target=target, estimate=target, valid=valid, alive=valid, torque_sq=zeros, slip=zeros,
+                       vx=zeros, command_vx=zeros, fell=np.zeros(n, bool))  # fmt: skip
         fit = refit([roll], h, hidden_sizes, stride=2, lr_schedule=schedule, seed=seed)
         sel = valid & test[None]
-        key = f"history {h} steps ({h * 0.02:g} s), {schedule} learning rate"
+        key = f"history {h} steps ({h * dt:g} s), {schedule} learning rate"
         out[key] = {
             "refit_r2_roughness": fit["tiled"]["r2_roughness"], "refit_r2_friction": fit["tiled"]["r2_friction"],
             "refit_roughness_loss": fit["tiled"]["roughness_loss"],
             "refit_friction_loss": fit["tiled"]["friction_loss"],
-            "concurrent_r2_roughness_same_steps": r2(concurrent[sel][:, 1], target[sel][:, 1]),
-            "concurrent_r2_friction_same_steps": r2(concurrent[sel][:, 0], target[sel][:, 0]),
+            "concurrent_r2_roughness_same_steps": r2(concurrent_roughness[sel], target[sel][:, 1]),
+            "concurrent_r2_friction_same_steps": r2(concurrent_mu[sel], target[sel][:, 0]),
             "samples": fit["samples"], "best_epoch": fit["best_epoch"], "epochs": fit["epochs"],
         }  # fmt: skip
         print(key, json.dumps(out[key]), flush=True)
@@ -149,7 +152,6 @@ def main(argv: list[str] | None = None) -> dict:
     recorder = ObservationRecorder()
     if args.refit:
         est_env.recorder = recorder
-    estimates = np.zeros((steps, n, 7), np.float32)
     obs = env.reset()
     for t in tqdm(range(steps), desc="rollout"):
         actions, _ = agent.model.predict(obs, deterministic=not args.stochastic)
@@ -157,7 +159,6 @@ def main(argv: list[str] | None = None) -> dict:
         obs, _, dones, _ = env.step(actions)
         info = base.last_info
         rec["est"][t] = info["estimate"][:, 1]
-        estimates[t] = info["estimate"]
         rec["target"][t] = info["estimation_target"][:, 1]
         rec["est_mu"][t], rec["mu"][t] = info["estimate"][:, 0], info["estimation_target"][:, 0]
         rec["trunk"][t] = task.tile_roughness[info["trunk_tile"]]
@@ -215,7 +216,15 @@ def main(argv: list[str] | None = None) -> dict:
     if args.refit:
         torch.set_num_threads(2)
         result["offline_fit"] = offline_fits(
-            recorder, age, estimates, args.refit, args.refit_schedules, agent.estimator.hidden_sizes, args.seed
+            recorder,
+            age,
+            rec["est_mu"],
+            rec["est"],
+            task.dt,
+            args.refit,
+            args.refit_schedules,
+            agent.estimator.hidden_sizes,
+            args.seed,
         )
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=1) + "\n")
