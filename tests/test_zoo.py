@@ -189,6 +189,21 @@ def test_warm_start_takes_policy_normalisation_and_estimator_of_another_variant(
 
 
 @pytest.mark.slow
+def test_a_deterministic_estimator_stage_moves_the_estimator_and_nothing_of_the_policy(active_run, tmp_path):
+    from stable_baselines3 import PPO
+
+    run_dir = train(tmp_path, "ASMP-Go1-Active-v0", steps=1024,
+                    extra=["--warm-start", str(active_run), "--stage", "estimator", "--deterministic-rollouts"])  # fmt: skip
+    assert json.loads((run_dir / "stage.json").read_text())["deterministic_rollouts"] is True
+    src, new = PPO.load(active_run / "ASMP-Go1-Active-v0.zip"), PPO.load(run_dir / "ASMP-Go1-Active-v0.zip")
+    for (k, a), b in zip(src.policy.state_dict().items(), new.policy.state_dict().values(), strict=True):
+        torch.testing.assert_close(a, b, rtol=0, atol=0, msg=k)  # frozen, and no NaN from the mean's log-prob
+    src_est = torch.load(active_run / "estimator.pt", weights_only=True)["state_dict"]
+    new_est = torch.load(run_dir / "estimator.pt", weights_only=True)["state_dict"]
+    assert any(not torch.equal(v, new_est[k]) for k, v in src_est.items())  # the estimator learned
+
+
+@pytest.mark.slow
 def test_rl_zoo3_train_runs_our_id_with_the_estimator(tmp_path):
     conf = str(ROOT / "zoo" / "hyperparams" / "ppo.yml")
     args = ["--algo", "ppo", "--env", "ASMP-Go1-Active-v0", "--gym-packages", "asmp_envs", "-conf", conf,
@@ -301,6 +316,41 @@ def test_train_defaults_and_explicit_flags_win():
     assert argv.count("-conf") == 1
     with pytest.raises(SystemExit, match="no hyperparameters"):
         build_argv(["--algo", "qrdqn"])
+
+
+def test_deterministic_rollouts_only_in_an_estimator_stage(tmp_path):
+    from zoo.train import build_argv
+
+    with pytest.raises(SystemExit, match="needs --stage estimator"):
+        build_argv(["--deterministic-rollouts"])
+    with pytest.raises(SystemExit, match="needs --stage estimator"):
+        build_argv(["--warm-start", str(tmp_path), "--stage", "policy", "--deterministic-rollouts"])
+    argv = build_argv(["--warm-start", str(tmp_path), "--stage", "estimator", "--deterministic-rollouts"])
+    assert "--deterministic-rollouts" not in argv  # ours, not rl-zoo3's
+
+
+def test_act_deterministically_makes_ppo_collect_the_mean_action():
+    import gymnasium as gym
+    from stable_baselines3 import PPO
+
+    from zoo.exp_manager import act_deterministically
+
+    def collected(deterministic: bool) -> tuple[np.ndarray, np.ndarray]:
+        model = PPO("MlpPolicy", gym.make("Pendulum-v1"), n_steps=64, batch_size=64, n_epochs=1, learning_rate=0.0,
+                    seed=0, device="cpu")  # fmt: skip
+        if deterministic:
+            act_deterministically(model)
+        model.learn(64)
+        buf = model.rollout_buffer
+        obs = torch.as_tensor(buf.observations.reshape(64, -1))
+        with torch.no_grad():
+            mean = model.policy.get_distribution(obs).distribution.mean.numpy()
+        return buf.actions.reshape(64, -1), mean
+
+    actions, mean = collected(True)
+    np.testing.assert_allclose(actions, mean, atol=1e-6)
+    actions, mean = collected(False)
+    assert np.abs(actions - mean).mean() > 0.1  # sampled: the check above can fail
 
 
 def test_train_records_the_config_relative_to_the_checkout(tmp_path, monkeypatch):

@@ -36,6 +36,18 @@ STAGES = {
 }
 
 
+def act_deterministically(model: BaseAlgorithm) -> None:
+    """Make ``model``'s rollouts act with the policy's mean action (as every evaluation does) instead
+    of sampling it. For an estimator stage: the frozen policy's exploration noise teaches nothing
+    there, and it masks roughness in the histories (benchmarks/results/asmp/roughness_offline_fit*.json:
+    a fresh fit on sampled actions finds held-out roughness R² 0.13, on deterministic ones 0.56, at
+    1 m/s on 8 m tiles). PPO's rollouts call ``policy(obs)``, that is ``forward(obs, deterministic=False)``;
+    the log-probabilities stay finite (those of the mean), so a learning rate of 0 still moves nothing.
+    Set on the instance, which SB3 does not pickle (it saves the policy's state dict)."""
+    policy = model.policy
+    policy.forward = functools.partial(type(policy).forward, policy, deterministic=True)  # type: ignore[method-assign]
+
+
 def hook_options(wrappers: Any) -> dict[str, Any] | None:
     """The options of ``zoo.hooks.batched_env`` in a YAML ``vec_env_wrapper`` entry, or None."""
     for item in wrappers if isinstance(wrappers, list) else [wrappers]:
@@ -68,6 +80,7 @@ class ASMPExperimentManager(ExperimentManager):
     warm_start: str | None = None  # a run folder whose policy, normalisation and estimator start this run
     walk_check_every: int | None = None  # env steps between zoo.walk_check checks (zoo.train --walk-checks)
     stage: str | None = None  # one of STAGES (zoo.train --stage), None: policy and estimator both learn
+    deterministic_rollouts: bool = False  # zoo.train --deterministic-rollouts (with --stage estimator only)
 
     def setup_experiment(self):
         Path(self.save_path).mkdir(parents=True, exist_ok=True)
@@ -90,7 +103,10 @@ class ASMPExperimentManager(ExperimentManager):
             norm = unwrap_vec_normalize(env)
             if norm is not None:  # the policy's inputs must not drift either
                 norm.training = False
-        report = {"stage": stage, "what": STAGES[stage], "learning_rate": model.learning_rate}
+            if self.deterministic_rollouts:
+                act_deterministically(model)
+        report = {"stage": stage, "what": STAGES[stage], "learning_rate": model.learning_rate,
+                  "deterministic_rollouts": self.deterministic_rollouts}  # fmt: skip
         (Path(self.save_path) / "stage.json").write_text(json.dumps(report, indent=2, default=str) + "\n")
         print(f"Stage {stage}: {STAGES[stage]}")
 

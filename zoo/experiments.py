@@ -50,6 +50,7 @@ class Trial:
     out: Path = ROOT / "benchmarks" / "results"  # trials.json, estimation/<name>.json and runs/ go here
     walk_checks: int | None = None  # zoo.train --walk-checks (training curves)
     stage: str | None = None  # zoo.train --stage: estimator (policy frozen) or policy (estimator frozen)
+    deterministic_rollouts: bool = False  # zoo.train --deterministic-rollouts (an estimator stage only)
     scored: bool = True  # scored by zoo.evaluate_estimation once trained
 
     @property
@@ -71,6 +72,8 @@ class Trial:
             cmd += ["--warm-start", self.warm_start]
         if self.stage:
             cmd += ["--stage", self.stage]
+        if self.deterministic_rollouts:
+            cmd += ["--deterministic-rollouts"]
         if self.env_kwargs:
             cmd += ["--env-kwargs", *self.env_kwargs]
         if self.params:

@@ -21,7 +21,9 @@ the policy (PPO's learning rate 0, the observation and return normalisation fixe
 concurrent estimator goes on learning from rollouts it acts in itself; ``policy`` freezes the
 estimator (no estimator updates) while the policy fine-tunes, rewarded for making *that*
 estimator right. Both need ``--warm-start`` (or ``-i``) and an ASMP id; the stage is written to
-``stage.json`` in the run folder.
+``stage.json`` in the run folder. ``--deterministic-rollouts`` (with ``--stage estimator`` only)
+makes the frozen policy act with its mean action, as every evaluation does, so that the estimator
+learns from the histories it will be scored and used on.
 ``--walk-checks N`` runs ``zoo.walk_check`` every N env steps (64 held-out robots at 1 m/s: speed
 error, falls, estimate error) into ``<run>/walk_checks.json``, carried over by ``-i``.
 """
@@ -111,6 +113,11 @@ def build_argv(argv: list[str]) -> list[str]:
         i = next(i for i, a in enumerate(argv) if a == "--stage" or a.startswith("--stage="))
         del argv[i : i + (1 if "=" in argv[i] else 2)]
         ASMPExperimentManager.stage = stage
+    ASMPExperimentManager.deterministic_rollouts = "--deterministic-rollouts" in argv
+    if ASMPExperimentManager.deterministic_rollouts:
+        if ASMPExperimentManager.stage != "estimator":
+            raise SystemExit("--deterministic-rollouts needs --stage estimator: a policy that learns must explore")
+        argv.remove("--deterministic-rollouts")
     ASMPExperimentManager.walk_check_every = None
     if _has(argv, "--walk-checks"):
         value = _value(argv, "--walk-checks")

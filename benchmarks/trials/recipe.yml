@@ -673,3 +673,49 @@ trials:
   before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged
   seed: 1
   walk_checks: 1000000
+# The same lever with deterministic rollouts (zoo.train --deterministic-rollouts): the frozen policy acts
+# with its mean action, as on the grid, where the offline fit found roughness at R² 0.56 against 0.13 with
+# sampled actions. Both partners alike, from the shipped pair's seed 1 (the kept redraw_staged runs).
+- name: passive_detfit_s1
+  env: ASMP-Go1-Passive-v0
+  partner: passive_detfit_s1
+  warm_start: benchmarks/results/asmp/recipe/runs/passive_redraw_staged_s1/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  env_kwargs: &detfit_kwargs
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  what: passive_redraw_staged_s1, then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
+  before: +10M passive_base_s1, +5M passive_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged
+  seed: 1
+  walk_checks: 1000000
+- name: active_detfit_s1
+  env: ASMP-Go1-Active-v0
+  partner: passive_detfit_s1
+  warm_start: benchmarks/results/asmp/recipe/runs/active_redraw_staged_s1/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  what: active_redraw_staged_s1 (the shipped Active-SE), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
+  before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged
+  seed: 1
+  walk_checks: 1000000
