@@ -73,8 +73,12 @@ CHECK_EVERY = int(SCHEDULE["check_every"])
 ESTIMATION_WEIGHT = float(SCHEDULE["estimation_weight"])
 CRITIC, *_ = SCHEDULE["env_kwargs"]
 ROBOT_MU, *_ = SCHEDULE["branch_env_kwargs"]
-# (tag, zoo stage, env steps, env kwargs the stage adds: they carry on to the stages after it)
-STAGES = tuple((s["tag"], s["stage"], int(s["steps"]), tuple(s.get("env_kwargs", ()))) for s in SCHEDULE["stages"])
+# (tag, zoo stage, env steps, env kwargs the stage adds: they carry on to the stages after it, whether the
+# stage's rollouts act deterministically: zoo.train --deterministic-rollouts, an estimator stage only)
+STAGES = tuple(
+    (s["tag"], s["stage"], int(s["steps"]), tuple(s.get("env_kwargs", ())), bool(s.get("deterministic_rollouts")))
+    for s in SCHEDULE["stages"]
+)
 STAGED = tuple(SCHEDULE["staged"])  # No-SE's policy never reads the estimate: not staged
 STAGE_SCORED_SEEDS = tuple(SCHEDULE["stage_scored_seeds"])
 VARIANTS = dict(SCHEDULE["variants"])  # label -> env id
@@ -93,14 +97,15 @@ def plan(
     out: Path = OUT,
     env_kwargs: tuple[str, ...] = (),
     params: tuple[str, ...] = (),
-    stages: tuple[tuple[str, str, int, tuple[str, ...]], ...] = STAGES,
+    stages: tuple[tuple[str, str, int, tuple[str, ...], bool], ...] = STAGES,
     staged: tuple[str, ...] = STAGED,
     scored_seeds: tuple[int, ...] = STAGE_SCORED_SEEDS,
 ) -> list[Trial]:
     """Every run in the order it trains: per seed, the Passive-SE base, its four branches, then
     No-SE's base and branch; then the stages of ``staged`` variants' branches, seed by seed
-    (``stages``: (tag, zoo stage, steps, env kwargs), ``STAGES`` unless given; the policy stages are
-    scored on every seed, the estimator stages on ``scored_seeds`` only). ``env_kwargs`` / ``params`` go to every run
+    (``stages``: (tag, zoo stage, steps, env kwargs, deterministic rollouts), ``STAGES`` unless given; the
+    policy stages and the last stage are scored on every seed, the other estimator stages on
+    ``scored_seeds`` only). ``env_kwargs`` / ``params`` go to every run
     (the tests shrink it)."""
     runs, stage_runs = [], []
     common = dict(logs=logs, out=out, walk_checks=check_every, params=params)
@@ -133,14 +138,16 @@ def plan(
             if v not in staged:
                 continue
             before = f"{branch.before}, +{branch_steps / 1e6:g}M {branch.name}"
-            for tag, stage, n, stage_kwargs in stages:
-                scored = stage == "policy" or s in scored_seeds  # a policy stage ends a fit / fine-tune pair
+            for i, (tag, stage, n, stage_kwargs, deterministic) in enumerate(stages):
+                # a policy stage ends a fit / fine-tune pair; the last stage is what a variant ends as
+                scored = stage == "policy" or i == len(stages) - 1 or s in scored_seeds
                 # a stage is the run before it, continued: same env, seed and kwargs
                 branch = dataclasses.replace(
                     branch, name=f"{v}_{tag}_s{s}", partner=f"passive_{tag}_s{s}", steps=n,
                     env_kwargs=(*branch.env_kwargs, *stage_kwargs),
-                    warm_start=str(branch.log_folder), stage=stage, before=before,
-                    what=f"{branch.name}, then {STAGE_WHAT[stage]}{''.join(f', {k}' for k in stage_kwargs)}",
+                    warm_start=str(branch.log_folder), stage=stage, deterministic_rollouts=deterministic, before=before,
+                    what=f"{branch.name}, then {STAGE_WHAT[stage]}{', acting deterministically' * deterministic}"
+                    f"{''.join(f', {k}' for k in stage_kwargs)}",
                     scored=scored,
                 )  # fmt: skip
                 stage_runs.append(branch)

@@ -30,7 +30,7 @@ asmp_recipe = _driver("asmp_recipe")
 
 
 # the tiny queue's stages: the redraw pair of the schedule, shortened (a stage's env kwargs carry on to the next)
-TINY_STAGES = (("redraw", "estimator", 256, ("friction_redraw_s:2.0",)), ("redraw_staged", "policy", 512, ()))
+TINY_STAGES = (("redraw", "estimator", 256, ("friction_redraw_s:2.0",), True), ("redraw_staged", "policy", 512, (), False))
 TINY_EVAL = ("--frictions", "0.5", "2.0", "--roughness", "0", "--robots", "4", "--seconds", "2", "--no-tiled",
              "--refit-max-epochs", "2")  # fmt: skip
 
@@ -78,12 +78,15 @@ def test_the_plan_branches_every_variant_from_its_seeds_base():
         assert asmp_paper.base_of(t, runs).name == before
         assert t.stage == {tag: zoo_stage for tag, zoo_stage, *_ in asmp_paper.STAGES}[stage]
         assert f"--stage {t.stage}" in " ".join(t.command())
+        deterministic = {tag: flag for tag, _, _, _, flag in asmp_paper.STAGES}[stage]
+        assert t.deterministic_rollouts == deterministic == ("--deterministic-rollouts" in t.command())
     staged = [t for t in runs if asmp_paper.stage_of(t) != "branch"]
     assert len(staged) == 2 * len(asmp_paper.STAGED) * len(asmp_paper.STAGES)  # every staged variant, both seeds
     assert not any(t.name.startswith("nose") for t in staged)  # No-SE's policy never reads the estimate
     # μ is redrawn within the episode from the redraw stage on, never before it
     redrawn = {t.name.rsplit("_s", 1)[0] for t in runs if "friction_redraw_s:2.0" in t.env_kwargs}
-    assert redrawn == {f"{v}_{tag}" for v in asmp_paper.STAGED for tag in ("redraw", "redraw_staged")}
+    tags = [tag for tag, *_ in asmp_paper.STAGES]
+    assert redrawn == {f"{v}_{tag}" for v in asmp_paper.STAGED for tag in tags[tags.index("redraw") :]}
     assert {asmp_paper.stage_of(t) for t in staged} == {tag for tag, *_ in asmp_paper.STAGES}
 
 

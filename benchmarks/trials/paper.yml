@@ -8,7 +8,13 @@
 # fine-tunes against it (3M steps). Then the same pair again with μ redrawn every 2 s within the episode
 # (friction_redraw_s), so that μ changes under the estimator as it does at tile borders: trained with one μ
 # per robot and episode, the staged Active-SE's estimate took many seconds to follow a change of μ (its error
-# 1 s after entering a tile 1.00, after the redraw pair 0.45: benchmarks/results/asmp/resensing/).
+# 1 s after entering a tile 1.00, after the redraw pair 0.45: benchmarks/results/asmp/resensing/). Last, an
+# estimator stage whose frozen policy acts deterministically (as every evaluation does) at 1 m/s straight on
+# 8 m tiles: on the training distribution (sampled actions and commands, 2 m tiles) the histories carry no
+# roughness a fresh fit finds (held-out R² −0.05, benchmarks/results/asmp/roughness_offline_fit*.json), in
+# these conditions R² 0.56; on seed 1 this stage took the grid roughness loss of Passive-SE 1.048 → 0.132 and
+# of Active-SE 0.690 → 0.445, friction 0.672 → 0.295 and 0.280 → 0.103 (recipe trials *_detfit_s1; with
+# turning commands, *_detwalk_s1, Active-SE's roughness reading was lost again: 1.041).
 logs: logs/paper
 out: benchmarks/results/asmp/paper
 agents: trained_agents
@@ -30,6 +36,9 @@ stages:                                         # tag, zoo.train --stage, env st
   - {tag: staged, stage: policy, steps: 3000000}
   - {tag: redraw, stage: estimator, steps: 1000000, env_kwargs: ["friction_redraw_s:2.0"]}
   - {tag: redraw_staged, stage: policy, steps: 3000000}   # (the redraw carries on from the stage before)
+  - {tag: detfit, stage: estimator, steps: 1000000, deterministic_rollouts: true,
+     env_kwargs: ["command_vx_range:[1.0,1.0]", "command_vy_range:[0.0,0.0]", "command_yaw_range:[0.0,0.0]",
+                  "tile_size:8.0", "tile_rows:4", "tile_cols:4"]}
 staged: [passive, active, active_roughness, active_joint]
 stage_scored_seeds: []     # seeds whose intermediate stage is scored too; walk checks measure it on every seed
 main_loss: {active_roughness: roughness_loss}  # the loss a variant is meant to improve (the median seed's)

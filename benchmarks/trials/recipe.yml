@@ -719,3 +719,48 @@ trials:
   before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged
   seed: 1
   walk_checks: 1000000
+# The deterministic estimator stage under the commands a vision labeller walks with
+# (asmp_envs.vision.collect: forward 0.6–1.2 m/s, turning ±0.6 rad/s), not the grid's 1 m/s straight only.
+- name: passive_detwalk_s1
+  env: ASMP-Go1-Passive-v0
+  partner: passive_detwalk_s1
+  warm_start: benchmarks/results/asmp/recipe/runs/passive_redraw_staged_s1/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  what: passive_redraw_staged_s1, then 1M steps of estimator stage acting deterministically at 0.6–1.2 m/s, ±0.6 rad/s on 8 m tiles
+  before: +10M passive_base_s1, +5M passive_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged
+  seed: 1
+  walk_checks: 1000000
+- name: active_detwalk_s1
+  env: ASMP-Go1-Active-v0
+  partner: passive_detwalk_s1
+  warm_start: benchmarks/results/asmp/recipe/runs/active_redraw_staged_s1/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  what: active_redraw_staged_s1 (the shipped Active-SE), then 1M steps of estimator stage acting deterministically at 0.6–1.2 m/s, ±0.6 rad/s on 8 m tiles
+  before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged
+  seed: 1
+  walk_checks: 1000000
