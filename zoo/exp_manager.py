@@ -108,7 +108,7 @@ class ASMPExperimentManager(ExperimentManager):
         report = {"stage": stage, "what": STAGES[stage], "learning_rate": model.learning_rate,
                   "deterministic_rollouts": self.deterministic_rollouts}  # fmt: skip
         (Path(self.save_path) / "stage.json").write_text(json.dumps(report, indent=2, default=str) + "\n")
-        print(f"Stage {stage}: {STAGES[stage]}")
+        print(f"Stage {stage}: {STAGES[stage]}" + ", acting with the mean action" * self.deterministic_rollouts)
 
     def _preprocess_hyperparams(self, hyperparams: dict[str, Any]):
         if self.stage == "estimator":  # PPO's updates move nothing; the estimator has its own optimiser

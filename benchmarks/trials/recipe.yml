@@ -764,3 +764,51 @@ trials:
   before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged
   seed: 1
   walk_checks: 1000000
+# The roughness-rewarded variants were never staged: the deterministic estimator stage straight from their
+# branches (seed 1), against the Passive-SE branch given the same stage.
+- name: passive_branch_detfit_s1
+  env: ASMP-Go1-Passive-v0
+  partner: passive_branch_detfit_s1
+  warm_start: benchmarks/results/asmp/paper/runs/passive_s1/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  env_kwargs: *detfit_kwargs
+  what: passive_s1 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
+  before: +10M passive_base_s1, +5M passive_s1
+  seed: 1
+  walk_checks: 1000000
+- name: active_roughness_detfit_s1
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_branch_detfit_s1
+  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_s1/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  env_kwargs: &detfit_active_kwargs
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  what: active_roughness_s1 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
+  before: +10M passive_base_s1, +5M active_roughness_s1
+  seed: 1
+  walk_checks: 1000000
+- name: active_joint_detfit_s1
+  env: ASMP-Go1-ActiveJoint-v0
+  partner: passive_branch_detfit_s1
+  warm_start: benchmarks/results/asmp/paper/runs/active_joint_s1/ppo/ASMP-Go1-ActiveJoint-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  env_kwargs: *detfit_active_kwargs
+  what: active_joint_s1 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
+  before: +10M passive_base_s1, +5M active_joint_s1
+  seed: 1
+  walk_checks: 1000000
