@@ -199,3 +199,27 @@ def test_refit_learning_rate_schedules_cosine_by_default_constant_on_request_and
     assert "constant" in results["constant"]["schedule"] and "cosine" in results["cosine"]["schedule"]
     with pytest.raises(ValueError, match="lr_schedule"):
         refit_module.refit([r], 5, (32, 16), lr_schedule="linear", show_progress=False)
+
+
+class _WorldOnly:
+    """An agent stand-in that records the task overrides an evaluation asks its env for, then stops."""
+
+    def __init__(self) -> None:
+        self.overrides: dict = {}
+
+    def make_env(self, num_envs, seed, **overrides):
+        self.overrides = overrides
+        raise StopIteration
+
+
+def test_the_grid_and_the_cost_functions_lay_out_their_own_world_whatever_the_agent_trained_on():
+    # an agent's task kwargs (tile_size 8 for a stage on 8 m tiles) carry into make_env unless overridden
+    from asmp_envs.estimation.rollouts import EvaluationGrid, rollout
+    from asmp_envs.planning.costs import measure_speeds
+
+    for call in (lambda a: rollout(a, EvaluationGrid(robots=1, tiled=False), 0.02, show_progress=False),
+                 lambda a: measure_speeds(a, 0.0, frictions=(1.0,), robots=1)):  # fmt: skip
+        agent = _WorldOnly()
+        with pytest.raises(StopIteration):
+            call(agent)
+        assert (agent.overrides["tile_size"], agent.overrides["tile_rows"], agent.overrides["tile_cols"]) == (2.0, 16, 16)

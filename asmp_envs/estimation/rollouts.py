@@ -18,6 +18,11 @@ from asmp_envs.estimation.training import find_estimator_env
 from asmp_envs.tasks.config import FRICTION_MAX, ROUGHNESS_MAX
 
 
+# The grid's constant worlds are 16 x 16 tiles of this size (32 m), whatever tiles the agent trained on:
+# an agent's own tile_size would otherwise carry over (a stage trained on 8 m tiles was scored on a 128 m world).
+GRID_TILE_SIZE = 2.0
+
+
 @dataclass
 class EvaluationGrid:
     """The conditions an agent is evaluated on (all robots commanded ``command_vx`` forward, or with
@@ -97,7 +102,8 @@ def rollout(agent, grid: EvaluationGrid, roughness: float | None, show_progress:
         overrides["command"] = (grid.command_vx, 0.0, 0.0)
     if roughness is not None:
         rows = cols = 16
-        overrides.update(tile_rows=rows, tile_cols=cols, tile_roughness=[[roughness] * cols for _ in range(rows)])
+        overrides.update(tile_rows=rows, tile_cols=cols, tile_size=GRID_TILE_SIZE,
+                         tile_roughness=[[roughness] * cols for _ in range(rows)])  # fmt: skip
         overrides["roughness_levels"] = [roughness] if roughness > 0 else None
     env = agent.make_env(n, grid.seed, **overrides)
     base = batched_base(env)
