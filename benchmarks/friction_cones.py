@@ -10,6 +10,7 @@ benchmarks/results/friction_cones.json.
 
 from __future__ import annotations
 
+import argparse
 import json
 import time
 from pathlib import Path
@@ -41,7 +42,9 @@ def stand(cone: int, mu: float, seconds: float = 10.0) -> dict:
     return {"mu": mu, "penetration_m": -deepest, "height_m": float(d.qpos[2]), "steps_per_s": rate}
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> None:
+    # no options: argparse for --help (which must not run the benchmark and overwrite its result)
+    argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter).parse_args(argv)
     rows = {}
     for name, cone in (("pyramidal", mujoco.mjtCone.mjCONE_PYRAMIDAL), ("elliptic", mujoco.mjtCone.mjCONE_ELLIPTIC)):
         rows[name] = [stand(cone, mu) for mu in (0.25, 1.0, 3.0)]

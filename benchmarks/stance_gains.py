@@ -8,6 +8,7 @@ and writes benchmarks/results/stance_gains.json.
 
 from __future__ import annotations
 
+import argparse
 import json
 from pathlib import Path
 
@@ -45,7 +46,9 @@ def stance(kp: float, seconds: float = 20.0) -> dict:
     }
 
 
-def main() -> None:
+def main(argv: list[str] | None = None) -> None:
+    # no options: argparse for --help (which must not run the benchmark and overwrite its result)
+    argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter).parse_args(argv)
     rows = [stance(kp) for kp in (20.0, 35.0, 50.0)]
     for r in rows:
         print(
