@@ -704,7 +704,7 @@ trials:
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
-  env_kwargs:
+  env_kwargs: &detfit_active_kwargs
   - privileged_critic:True
   - friction_source:'robot'
   - reward_scale:-3.0
@@ -785,17 +785,7 @@ trials:
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
-  env_kwargs: &detfit_active_kwargs
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-3.0
-  - friction_redraw_s:2.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
+  env_kwargs: *detfit_active_kwargs
   what: active_roughness_s1 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
   before: +10M passive_base_s1, +5M active_roughness_s1
   seed: 1
