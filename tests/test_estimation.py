@@ -355,3 +355,31 @@ def test_run_configs_load_with_a_safe_loader_that_knows_rl_zoo3s_ordered_dict(tm
     bad.write_text("!!python/object/apply:os.system\n- echo owned\n")
     with pytest.raises(ValueError, match="refusing a YAML tag"):
         _load_yaml(bad)
+
+
+def test_linear_estimator_schedule_decays_the_step_size_over_each_learn_call(tmp_path):
+    from stable_baselines3 import PPO
+
+    from asmp_envs.estimation.training import EstimatorCallback
+
+    cfg = EstimationConfig("active", ("friction",), history_length=5)
+    env = EstimatorVecEnv(Go1SB3VecEnv(8, seed=0, tile_rows=4, tile_cols=4, episode_length_s=0.3), cfg, Estimator(5))
+    model = PPO("MlpPolicy", env, n_steps=8, batch_size=64, n_epochs=1, verbose=0, seed=0)
+    seen: list[tuple[float, float]] = []
+
+    class Recording(EstimatorCallback):
+        def _on_rollout_end(self) -> None:
+            super()._on_rollout_end()
+            seen.append((self.trainer.optimizer.param_groups[0]["lr"], self.current_learning_rate()))
+
+    kw = dict(updates_per_rollout=1, batch_size=16, save_path=str(tmp_path), learning_rate=1e-3)
+    model.learn(256, callback=Recording(learning_rate_schedule="linear", **kw))  # 4 rollouts of 64 steps
+    np.testing.assert_allclose([lr for lr, _ in seen], [0.75e-3, 0.5e-3, 0.25e-3, 0.0], atol=1e-12)
+    seen.clear()  # a continued count (a warm start's learn) decays over its own steps, from the top again
+    model.learn(128, callback=Recording(learning_rate_schedule="linear", **kw), reset_num_timesteps=False)
+    np.testing.assert_allclose([lr for lr, _ in seen], [0.5e-3, 0.0], atol=1e-12)
+    seen.clear()
+    model.learn(128, callback=Recording(**kw))
+    assert [lr for lr, _ in seen] == [1e-3, 1e-3]
+    with pytest.raises(ValueError, match="'constant' or 'linear'"):
+        EstimatorCallback(learning_rate_schedule="cosine")

@@ -248,6 +248,9 @@ class EstimatorCallback(BaseCallback):
     ``save_freq`` (in calls of the callback, like rl-zoo3's checkpoint callback) also writes
     ``estimator_<N>_steps.pt`` beside ``rl_model_<N>_steps.zip``. ``resume_from`` (a model zip;
     the zoo sets it for ``-i``) restores the estimator and its optimiser state.
+    ``learning_rate_schedule``: ``"constant"``, or ``"linear"``, which decays the estimator's Adam
+    step size from ``learning_rate`` to 0 over this ``learn`` call's steps (as PPO's ``lin_1e-3``
+    does the policy's), so that the estimator a run ends with is not the last of a noisy walk.
     """
 
     def __init__(
@@ -260,9 +263,15 @@ class EstimatorCallback(BaseCallback):
         save_freq: int = 0,
         save_path: str | None = None,
         resume_from: str | None = None,
+        learning_rate_schedule: str = "constant",
         verbose: int = 0,
     ) -> None:
         super().__init__(verbose)
+        if learning_rate_schedule not in ("constant", "linear"):
+            raise ValueError(f"learning_rate_schedule is 'constant' or 'linear', got {learning_rate_schedule!r}")
+        self.learning_rate = float(learning_rate)
+        self.learning_rate_schedule = learning_rate_schedule
+        self._steps_span = (0, 0)  # (first, last) env step of this learn call, set at its start
         self.trainer_kwargs: dict[str, Any] = dict(
             learning_rate=learning_rate,
             updates_per_rollout=updates_per_rollout,
@@ -298,6 +307,16 @@ class EstimatorCallback(BaseCallback):
             if self.verbose:
                 print(f"Loaded estimator from {path} ({self.trainer.num_updates} updates)")
 
+    def _on_training_start(self) -> None:
+        # total_timesteps already counts the steps before this call where learn continues a count
+        self._steps_span = (self.num_timesteps, int(self.locals.get("total_timesteps", self.num_timesteps)))
+
+    def current_learning_rate(self) -> float:
+        first, last = self._steps_span
+        if self.learning_rate_schedule == "constant" or last <= first:
+            return self.learning_rate
+        return self.learning_rate * max(0.0, (last - self.num_timesteps) / (last - first))
+
     def _on_step(self) -> bool:
         info = self.env.last_info
         for key, value in info.items():
@@ -309,7 +328,11 @@ class EstimatorCallback(BaseCallback):
         return True
 
     def _on_rollout_end(self) -> None:
+        lr = self.current_learning_rate()
+        for group in self.trainer.optimizer.param_groups:
+            group["lr"] = lr
         stats = self.trainer.fit()
+        self.logger.record("estimator/learning_rate", lr)
         for key, value in stats.items():
             self.logger.record(f"estimator/{key}", value)
         self.logger.record("estimator/num_updates", self.trainer.num_updates)
