@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import json
 import re
 from dataclasses import dataclass, field
 from pathlib import Path
@@ -35,6 +36,12 @@ DEFAULT_AGENT = Path(__file__).resolve().parents[1] / "trained_agents" / "ppo" /
 # the agent: an agent's env leaves them out, so that the world an evaluation asks for (a constant-μ
 # grid, type tiles, a fixed spawn) is the world it gets; a caller may still pass them as overrides.
 TRAINING_SCHEDULES = ("friction_redraw_s", "terrain_curriculum")
+
+# An estimator stage (zoo.train --stage estimator) records in its run's stage.json the task kwargs its
+# frozen policy was trained with: the stage's own commands and tiles fit the estimator, and an
+# agent's default world (zoo.evaluate, zoo.enjoy, export) is its policy's.
+STAGE_FILE = "stage.json"
+POLICY_TASK_KWARGS = "policy_task_kwargs"
 
 
 @dataclass
@@ -176,6 +183,9 @@ def load_agent(run_dir: str | Path, which: str = "final", device: str = "cpu") -
     env_kwargs.update(hook_task_kwargs(params / "config.yml"))
     env_kwargs.update((args or {}).get("env_kwargs") or {})
     est_kwargs, task_kwargs = split_kwargs(env_kwargs)
+    stage_file = run_dir / STAGE_FILE
+    if stage_file.is_file():
+        task_kwargs = dict(json.loads(stage_file.read_text()).get(POLICY_TASK_KWARGS, task_kwargs))
     model_path = find_model(run_dir, env_id, which)
     model = algorithm_class(algo).load(model_path, device=device)
     obs_rms, clip_obs = None, 10.0

@@ -10,7 +10,7 @@ import numpy as np
 import pytest
 import torch
 
-from tests.conftest import ROOT, TINY, run, subprocess_env, tiny_hook
+from tests.conftest import ROOT, TINY, TINY_KWARGS, run, subprocess_env, tiny_hook
 
 
 def run_refused(args: list[str], cwd: Path) -> str:
@@ -192,9 +192,16 @@ def test_warm_start_takes_policy_normalisation_and_estimator_of_another_variant(
 def test_a_deterministic_estimator_stage_moves_the_estimator_and_nothing_of_the_policy(active_run, tmp_path):
     from stable_baselines3 import PPO
 
+    from asmp_envs.agents import load_agent
+
+    straight = ["--env-kwargs", *TINY_KWARGS, "command_vx_range:[1.0,1.0]", "tile_size:8.0"]
     run_dir = train(tmp_path, "ASMP-Go1-Active-v0", steps=1024,
-                    extra=["--warm-start", str(active_run), "--stage", "estimator", "--deterministic-rollouts"])  # fmt: skip
+                    extra=["--warm-start", str(active_run), "--stage", "estimator", "--deterministic-rollouts", *straight])  # fmt: skip
     assert json.loads((run_dir / "stage.json").read_text())["deterministic_rollouts"] is True
+    # the stage's own commands and tiles fitted the estimator; the agent's world stays its policy's
+    source_world = load_agent(active_run).task_kwargs
+    assert source_world.get("tile_size") != 8.0 and source_world.get("command_vx_range") != [1.0, 1.0]
+    assert load_agent(run_dir).task_kwargs == source_world
     src, new = PPO.load(active_run / "ASMP-Go1-Active-v0.zip"), PPO.load(run_dir / "ASMP-Go1-Active-v0.zip")
     for (k, a), b in zip(src.policy.state_dict().items(), new.policy.state_dict().values(), strict=True):
         torch.testing.assert_close(a, b, rtol=0, atol=0, msg=k)  # frozen, and no NaN from the mean's log-prob

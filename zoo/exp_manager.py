@@ -18,7 +18,7 @@ from stable_baselines3.common.callbacks import CheckpointCallback
 from stable_baselines3.common.vec_env import VecEnv, VecNormalize, unwrap_vec_normalize
 
 import zoo.hooks
-from asmp_envs.agents import load_agent, normalization_path
+from asmp_envs.agents import POLICY_TASK_KWARGS, load_agent, normalization_path
 from asmp_envs.commands import recorded_command, shown_path
 from asmp_envs.estimation.estimator import check_compatible
 from asmp_envs.estimation.training import EstimatorCallback, find_estimator_env, has_estimator_env
@@ -107,6 +107,11 @@ class ASMPExperimentManager(ExperimentManager):
                 act_deterministically(model)
         report = {"stage": stage, "what": STAGES[stage], "learning_rate": model.learning_rate,
                   "deterministic_rollouts": self.deterministic_rollouts}  # fmt: skip
+        source = self.warm_start or (os.path.dirname(self.trained_agent) if self.continue_training else None)
+        if stage == "estimator" and source:
+            # this stage's commands and tiles train the estimator, not the frozen policy: the agent's
+            # default world (asmp_envs.agents.load_agent) stays the one its policy was trained in
+            report[POLICY_TASK_KWARGS] = load_agent(source).task_kwargs
         (Path(self.save_path) / "stage.json").write_text(json.dumps(report, indent=2, default=str) + "\n")
         print(f"Stage {stage}: {STAGES[stage]}" + ", acting with the mean action" * self.deterministic_rollouts)
 

@@ -28,6 +28,7 @@ from typing import Any
 
 import yaml
 
+from asmp_envs.agents import STAGE_FILE
 from asmp_envs.checkpoints import latest_checkpoint
 from asmp_envs.commands import REPOSITORY, shown_path
 
@@ -212,7 +213,7 @@ def keep(trial: Trial) -> Path:
     src, folder = trial.run_dir, kept(trial)
     folder.mkdir(parents=True, exist_ok=True)
     first = src.parent / f"{trial.env}_1"  # a resumed run's first folder holds warm_start.json
-    for f in (src / "walk_checks.json", first / "warm_start.json", first / "stage.json"):
+    for f in (src / "walk_checks.json", first / "warm_start.json", first / STAGE_FILE):
         if f.is_file():
             shutil.copy2(f, folder / f.name)
     if is_base(trial):  # a base is needed again only by its branches, which are kept themselves
@@ -272,7 +273,8 @@ def chain_steps(trial: Trial, runs: list[Trial]) -> int:
 
 def loading_files(env: str) -> list[str]:
     """What loading a run folder needs, relative to it."""
-    return [f"{env}.zip", "estimator.pt", *(f"{env}/{name}" for name in ("vecnormalize.pkl", "config.yml", "args.yml"))]
+    settings = (f"{env}/{name}" for name in ("vecnormalize.pkl", "config.yml", "args.yml"))
+    return [f"{env}.zip", "estimator.pt", STAGE_FILE, *settings]
 
 
 def link_loading_files(src: Path, folder: Path, env: str) -> None:
