@@ -765,7 +765,7 @@ trials:
   seed: 1
   walk_checks: 1000000
 # The roughness-rewarded variants were never staged: the deterministic estimator stage straight from their
-# branches (seed 1), against the Passive-SE branch given the same stage.
+# branches (seeds 0, 1, 2), against the Passive-SE branch given the same stage.
 - name: passive_branch_detfit_s1
   env: ASMP-Go1-Passive-v0
   partner: passive_branch_detfit_s1
@@ -801,4 +801,120 @@ trials:
   what: active_joint_s1 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
   before: +10M passive_base_s1, +5M active_joint_s1
   seed: 1
+  walk_checks: 1000000
+- name: passive_branch_detfit_s0
+  env: ASMP-Go1-Passive-v0
+  partner: passive_branch_detfit_s0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_s0/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  env_kwargs: *detfit_kwargs
+  what: passive_s0 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
+  before: +10M passive_base_s0, +5M passive_s0
+  seed: 0
+  walk_checks: 1000000
+- name: active_roughness_detfit_s0
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_branch_detfit_s0
+  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_s0/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  env_kwargs: *detfit_active_kwargs
+  what: active_roughness_s0 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
+  before: +10M passive_base_s0, +5M active_roughness_s0
+  seed: 0
+  walk_checks: 1000000
+- name: active_joint_detfit_s0
+  env: ASMP-Go1-ActiveJoint-v0
+  partner: passive_branch_detfit_s0
+  warm_start: benchmarks/results/asmp/paper/runs/active_joint_s0/ppo/ASMP-Go1-ActiveJoint-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  env_kwargs: *detfit_active_kwargs
+  what: active_joint_s0 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
+  before: +10M passive_base_s0, +5M active_joint_s0
+  seed: 0
+  walk_checks: 1000000
+- name: passive_branch_detfit_s2
+  env: ASMP-Go1-Passive-v0
+  partner: passive_branch_detfit_s2
+  warm_start: benchmarks/results/asmp/paper/runs/passive_s2/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  env_kwargs: *detfit_kwargs
+  what: passive_s2 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
+  before: +10M passive_base_s2, +5M passive_s2
+  seed: 2
+  walk_checks: 1000000
+- name: active_roughness_detfit_s2
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_branch_detfit_s2
+  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_s2/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  env_kwargs: *detfit_active_kwargs
+  what: active_roughness_s2 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
+  before: +10M passive_base_s2, +5M active_roughness_s2
+  seed: 2
+  walk_checks: 1000000
+- name: active_joint_detfit_s2
+  env: ASMP-Go1-ActiveJoint-v0
+  partner: passive_branch_detfit_s2
+  warm_start: benchmarks/results/asmp/paper/runs/active_joint_s2/ppo/ASMP-Go1-ActiveJoint-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  env_kwargs: *detfit_active_kwargs
+  what: active_joint_s2 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
+  before: +10M passive_base_s2, +5M active_joint_s2
+  seed: 2
+  walk_checks: 1000000
+# The estimator's Adam step size annealed linearly to 0 over the deterministic stage (EstimatorCallback's
+# learning_rate_schedule: linear), from the paper queue's seed-2 pair before its detfit stage: seed 2's
+# ratio was 0.51x, and on the grid its own estimator's friction loss was 4.4x a fresh fit's (0.087 against
+# 0.020; the estimate's spread at mu 0.25 0.15 against 0.08).
+- name: passive_detfit_anneal_s2
+  env: ASMP-Go1-Passive-v0
+  partner: passive_detfit_anneal_s2
+  warm_start: benchmarks/results/asmp/paper/runs/passive_redraw_staged_s2/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  env_kwargs: *detfit_kwargs
+  params: &anneal_params
+  - "callback:[{'asmp_envs.estimation.training.EstimatorCallback': {'updates_per_rollout': 32, 'batch_size': 1024, 'replay_rollouts': 4, 'heldout_every': 8, 'learning_rate_schedule': 'linear'}}]"
+  what: passive_redraw_staged_s2, then 1M steps of the detfit stage with the estimator's step size annealed to 0
+  before: +10M passive_base_s2, +5M passive_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged
+  seed: 2
+  walk_checks: 1000000
+- name: active_detfit_anneal_s2
+  env: ASMP-Go1-Active-v0
+  partner: passive_detfit_anneal_s2
+  warm_start: benchmarks/results/asmp/paper/runs/active_redraw_staged_s2/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  env_kwargs: *detfit_active_kwargs
+  params: *anneal_params
+  what: active_redraw_staged_s2, then 1M steps of the detfit stage with the estimator's step size annealed to 0
+  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged
+  seed: 2
+  walk_checks: 1000000
+- name: active_detfit_anneal3m_s2
+  env: ASMP-Go1-Active-v0
+  partner: passive_detfit_anneal_s2
+  warm_start: benchmarks/results/asmp/paper/runs/active_redraw_staged_s2/ppo/ASMP-Go1-Active-v0_1
+  steps: 3000000
+  stage: estimator
+  deterministic_rollouts: true
+  env_kwargs: *detfit_active_kwargs
+  params: *anneal_params
+  what: as active_detfit_anneal_s2, 3M steps
+  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged
+  seed: 2
   walk_checks: 1000000
