@@ -40,6 +40,7 @@ import dataclasses
 import json
 import shlex
 from pathlib import Path
+from typing import NamedTuple
 
 import numpy as np
 import yaml
@@ -73,12 +74,22 @@ CHECK_EVERY = int(SCHEDULE["check_every"])
 ESTIMATION_WEIGHT = float(SCHEDULE["estimation_weight"])
 CRITIC, *_ = SCHEDULE["env_kwargs"]
 ROBOT_MU, *_ = SCHEDULE["branch_env_kwargs"]
-# (tag, zoo stage, env steps, env kwargs the stage adds: they carry on to the stages after it, whether the
-# stage's rollouts act deterministically: zoo.train --deterministic-rollouts, an estimator stage only)
+
+
+class Stage(NamedTuple):
+    tag: str
+    stage: str  # zoo.train --stage
+    steps: int  # env steps
+    env_kwargs: tuple[str, ...] = ()  # what the stage adds: they carry on to the stages after it
+    deterministic_rollouts: bool = False  # zoo.train --deterministic-rollouts (an estimator stage only)
+    estimator_lr_schedule: str | None = None  # zoo.train --estimator-lr-schedule (None: the config's)
+
+
 STAGES = tuple(
-    (s["tag"], s["stage"], int(s["steps"]), tuple(s.get("env_kwargs", ())), bool(s.get("deterministic_rollouts")))
+    Stage(s["tag"], s["stage"], int(s["steps"]), tuple(s.get("env_kwargs", ())), bool(s.get("deterministic_rollouts")),
+          s.get("estimator_lr_schedule"))
     for s in SCHEDULE["stages"]
-)
+)  # fmt: skip
 STAGED = tuple(SCHEDULE["staged"])  # No-SE's policy never reads the estimate: not staged
 STAGE_SCORED_SEEDS = tuple(SCHEDULE["stage_scored_seeds"])
 VARIANTS = dict(SCHEDULE["variants"])  # label -> env id
@@ -97,13 +108,13 @@ def plan(
     out: Path = OUT,
     env_kwargs: tuple[str, ...] = (),
     params: tuple[str, ...] = (),
-    stages: tuple[tuple[str, str, int, tuple[str, ...], bool], ...] = STAGES,
+    stages: tuple[Stage | tuple, ...] = STAGES,
     staged: tuple[str, ...] = STAGED,
     scored_seeds: tuple[int, ...] = STAGE_SCORED_SEEDS,
 ) -> list[Trial]:
     """Every run in the order it trains: per seed, the Passive-SE base, its four branches, then
     No-SE's base and branch; then the stages of ``staged`` variants' branches, seed by seed
-    (``stages``: (tag, zoo stage, steps, env kwargs, deterministic rollouts), ``STAGES`` unless given; the
+    (``stages``: ``Stage`` tuples, ``STAGES`` unless given; the
     policy stages and the last stage are scored on every seed, the other estimator stages on
     ``scored_seeds`` only). ``env_kwargs`` / ``params`` go to every run
     (the tests shrink it)."""
@@ -138,16 +149,17 @@ def plan(
             if v not in staged:
                 continue
             before = f"{branch.before}, +{branch_steps / 1e6:g}M {branch.name}"
-            for i, (tag, stage, n, stage_kwargs, deterministic) in enumerate(stages):
+            for i, (tag, stage, n, stage_kwargs, deterministic, lr_schedule) in enumerate(Stage(*st) for st in stages):
                 # a policy stage ends a fit / fine-tune pair; the last stage is what a variant ends as
                 scored = stage == "policy" or i == len(stages) - 1 or s in scored_seeds
                 # a stage is the run before it, continued: same env, seed and kwargs
                 branch = dataclasses.replace(
                     branch, name=f"{v}_{tag}_s{s}", partner=f"passive_{tag}_s{s}", steps=n,
                     env_kwargs=(*branch.env_kwargs, *stage_kwargs),
-                    warm_start=str(branch.log_folder), stage=stage, deterministic_rollouts=deterministic, before=before,
+                    warm_start=str(branch.log_folder), stage=stage, deterministic_rollouts=deterministic,
+                    estimator_lr_schedule=lr_schedule, before=before,
                     what=f"{branch.name}, then {STAGE_WHAT[stage]}{', acting deterministically' * deterministic}"
-                    f"{''.join(f', {k}' for k in stage_kwargs)}",
+                    f"{', its step size decayed to 0' * (lr_schedule == 'linear')}{''.join(f', {k}' for k in stage_kwargs)}",
                     scored=scored,
                 )  # fmt: skip
                 stage_runs.append(branch)

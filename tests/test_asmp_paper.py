@@ -78,8 +78,10 @@ def test_the_plan_branches_every_variant_from_its_seeds_base():
         assert asmp_paper.base_of(t, runs).name == before
         assert t.stage == {tag: zoo_stage for tag, zoo_stage, *_ in asmp_paper.STAGES}[stage]
         assert f"--stage {t.stage}" in " ".join(t.command())
-        deterministic = {tag: flag for tag, _, _, _, flag in asmp_paper.STAGES}[stage]
-        assert t.deterministic_rollouts == deterministic == ("--deterministic-rollouts" in t.command())
+        spec = {st.tag: st for st in asmp_paper.STAGES}[stage]
+        assert t.deterministic_rollouts == spec.deterministic_rollouts == ("--deterministic-rollouts" in t.command())
+        schedule = " ".join(t.command()).partition("--estimator-lr-schedule ")[2].split(" ")[0] or None
+        assert t.estimator_lr_schedule == spec.estimator_lr_schedule == schedule
     staged = [t for t in runs if asmp_paper.stage_of(t) != "branch"]
     assert len(staged) == 2 * len(asmp_paper.STAGED) * len(asmp_paper.STAGES)  # every staged variant, both seeds
     assert not any(t.name.startswith("nose") for t in staged)  # No-SE's policy never reads the estimate

@@ -196,8 +196,10 @@ def test_a_deterministic_estimator_stage_moves_the_estimator_and_nothing_of_the_
 
     straight = ["--env-kwargs", *TINY_KWARGS, "command_vx_range:[1.0,1.0]", "tile_size:8.0"]
     run_dir = train(tmp_path, "ASMP-Go1-Active-v0", steps=1024,
-                    extra=["--warm-start", str(active_run), "--stage", "estimator", "--deterministic-rollouts", *straight])  # fmt: skip
-    assert json.loads((run_dir / "stage.json").read_text())["deterministic_rollouts"] is True
+                    extra=["--warm-start", str(active_run), "--stage", "estimator", "--deterministic-rollouts",
+                           "--estimator-lr-schedule", "linear", *straight])  # fmt: skip
+    stage = json.loads((run_dir / "stage.json").read_text())
+    assert stage["deterministic_rollouts"] is True and stage["estimator_lr_schedule"] == "linear"
     # the stage's own commands and tiles fitted the estimator; the agent's world stays its policy's
     source_world = load_agent(active_run).task_kwargs
     assert source_world.get("tile_size") != 8.0 and source_world.get("command_vx_range") != [1.0, 1.0]
@@ -334,6 +336,19 @@ def test_deterministic_rollouts_only_in_an_estimator_stage(tmp_path):
         build_argv(["--warm-start", str(tmp_path), "--stage", "policy", "--deterministic-rollouts"])
     argv = build_argv(["--warm-start", str(tmp_path), "--stage", "estimator", "--deterministic-rollouts"])
     assert "--deterministic-rollouts" not in argv  # ours, not rl-zoo3's
+
+
+def test_estimator_lr_schedule_takes_a_known_schedule_and_is_ours():
+    from zoo.exp_manager import ASMPExperimentManager
+    from zoo.train import build_argv
+
+    with pytest.raises(SystemExit, match="takes one of constant, linear"):
+        build_argv(["--estimator-lr-schedule", "cosine"])
+    argv = build_argv(["--estimator-lr-schedule", "linear"])
+    assert "--estimator-lr-schedule" not in argv and "linear" not in argv
+    assert ASMPExperimentManager.estimator_lr_schedule == "linear"
+    build_argv([])
+    assert ASMPExperimentManager.estimator_lr_schedule is None
 
 
 def test_act_deterministically_makes_ppo_collect_the_mean_action():

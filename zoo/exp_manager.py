@@ -81,6 +81,7 @@ class ASMPExperimentManager(ExperimentManager):
     walk_check_every: int | None = None  # env steps between zoo.walk_check checks (zoo.train --walk-checks)
     stage: str | None = None  # one of STAGES (zoo.train --stage), None: policy and estimator both learn
     deterministic_rollouts: bool = False  # zoo.train --deterministic-rollouts (with --stage estimator only)
+    estimator_lr_schedule: str | None = None  # zoo.train --estimator-lr-schedule; None: the config's
 
     def setup_experiment(self):
         Path(self.save_path).mkdir(parents=True, exist_ok=True)
@@ -106,7 +107,8 @@ class ASMPExperimentManager(ExperimentManager):
             if self.deterministic_rollouts:
                 act_deterministically(model)
         report = {"stage": stage, "what": STAGES[stage], "learning_rate": model.learning_rate,
-                  "deterministic_rollouts": self.deterministic_rollouts}  # fmt: skip
+                  "deterministic_rollouts": self.deterministic_rollouts,
+                  "estimator_lr_schedule": self.estimator_lr_schedule or "the config's"}  # fmt: skip
         source = self.warm_start or (os.path.dirname(self.trained_agent) if self.continue_training else None)
         if stage == "estimator" and source:
             # this stage's commands and tiles train the estimator, not the frozen policy: the agent's
@@ -148,8 +150,13 @@ class ASMPExperimentManager(ExperimentManager):
                     cb.resume_from = self.trained_agent
                 if self.stage == "policy":
                     cb.trainer_kwargs["updates_per_rollout"] = 0  # still records and scores held-out robots
-        if self.stage is not None and not any(isinstance(cb, EstimatorCallback) for cb in self.callbacks):
-            raise SystemExit(f"--stage {self.stage} needs the EstimatorCallback of an ASMP-Go1-* config")
+                if self.estimator_lr_schedule is not None:
+                    cb.learning_rate_schedule = self.estimator_lr_schedule
+        if not any(isinstance(cb, EstimatorCallback) for cb in self.callbacks):
+            if self.stage is not None:
+                raise SystemExit(f"--stage {self.stage} needs the EstimatorCallback of an ASMP-Go1-* config")
+            if self.estimator_lr_schedule is not None:
+                raise SystemExit("--estimator-lr-schedule needs the EstimatorCallback of an ASMP-Go1-* config")
 
     def _walk_check(self):
         """Training curves for every run: speed error, falls and estimate error on held-out robots

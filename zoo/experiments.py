@@ -52,6 +52,7 @@ class Trial:
     walk_checks: int | None = None  # zoo.train --walk-checks (training curves)
     stage: str | None = None  # zoo.train --stage: estimator (policy frozen) or policy (estimator frozen)
     deterministic_rollouts: bool = False  # zoo.train --deterministic-rollouts (an estimator stage only)
+    estimator_lr_schedule: str | None = None  # zoo.train --estimator-lr-schedule (None: the config's)
     scored: bool = True  # scored by zoo.evaluate_estimation once trained
 
     @property
@@ -75,6 +76,8 @@ class Trial:
             cmd += ["--stage", self.stage]
         if self.deterministic_rollouts:
             cmd += ["--deterministic-rollouts"]
+        if self.estimator_lr_schedule:
+            cmd += ["--estimator-lr-schedule", self.estimator_lr_schedule]
         if self.env_kwargs:
             cmd += ["--env-kwargs", *self.env_kwargs]
         if self.params:

@@ -23,7 +23,9 @@ estimator (no estimator updates) while the policy fine-tunes, rewarded for makin
 estimator right. Both need ``--warm-start`` (or ``-i``) and an ASMP id; the stage is written to
 ``stage.json`` in the run folder. ``--deterministic-rollouts`` (with ``--stage estimator`` only)
 makes the frozen policy act with its mean action, as every evaluation does, so that the estimator
-learns from the histories it will be scored and used on.
+learns from the histories it will be scored and used on. ``--estimator-lr-schedule linear`` decays
+the estimator's Adam step size to 0 over the run (``constant``, the default, keeps the config's),
+so that the estimator a run ends with is not the last step of a noisy walk.
 ``--walk-checks N`` runs ``zoo.walk_check`` every N env steps (64 held-out robots at 1 m/s: speed
 error, falls, estimate error) into ``<run>/walk_checks.json``, carried over by ``-i``.
 """
@@ -39,6 +41,7 @@ import rl_zoo3.train
 
 import asmp_envs  # noqa: F401  (registers the ids)
 from asmp_envs.checkpoints import latest_checkpoint
+from asmp_envs.estimation.training import ESTIMATOR_LR_SCHEDULES
 from zoo.exp_manager import STAGES, ASMPExperimentManager
 
 DEFAULT_ENV = "ASMP-Go1-Active-v0"
@@ -118,6 +121,14 @@ def build_argv(argv: list[str]) -> list[str]:
         if ASMPExperimentManager.stage != "estimator":
             raise SystemExit("--deterministic-rollouts needs --stage estimator: a policy that learns must explore")
         argv.remove("--deterministic-rollouts")
+    ASMPExperimentManager.estimator_lr_schedule = None
+    if _has(argv, "--estimator-lr-schedule"):
+        schedule = _value(argv, "--estimator-lr-schedule")
+        if schedule not in ESTIMATOR_LR_SCHEDULES:
+            raise SystemExit(f"--estimator-lr-schedule takes one of {', '.join(ESTIMATOR_LR_SCHEDULES)}, got {schedule!r}")
+        i = next(i for i, a in enumerate(argv) if a == "--estimator-lr-schedule" or a.startswith("--estimator-lr-schedule="))
+        del argv[i : i + (1 if "=" in argv[i] else 2)]
+        ASMPExperimentManager.estimator_lr_schedule = schedule
     ASMPExperimentManager.walk_check_every = None
     if _has(argv, "--walk-checks"):
         value = _value(argv, "--walk-checks")

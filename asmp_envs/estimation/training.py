@@ -242,6 +242,9 @@ def run_folder(env: VecEnv) -> str | None:
         env = env.venv
 
 
+ESTIMATOR_LR_SCHEDULES = ("constant", "linear")
+
+
 class EstimatorCallback(BaseCallback):
     """Trains the estimator at each rollout end; logs; saves ``estimator.pt`` in the run folder.
 
@@ -267,7 +270,7 @@ class EstimatorCallback(BaseCallback):
         verbose: int = 0,
     ) -> None:
         super().__init__(verbose)
-        if learning_rate_schedule not in ("constant", "linear"):
+        if learning_rate_schedule not in ESTIMATOR_LR_SCHEDULES:
             raise ValueError(f"learning_rate_schedule is 'constant' or 'linear', got {learning_rate_schedule!r}")
         self.learning_rate = float(learning_rate)
         self.learning_rate_schedule = learning_rate_schedule

@@ -14,7 +14,11 @@
 # roughness a fresh fit finds (held-out R² −0.05, benchmarks/results/asmp/roughness_offline_fit*.json), in
 # these conditions R² 0.56; on seed 1 this stage took the grid roughness loss of Passive-SE 1.048 → 0.132 and
 # of Active-SE 0.690 → 0.445, friction 0.672 → 0.295 and 0.280 → 0.103 (recipe trials *_detfit_s1; with
-# turning commands, *_detwalk_s1, Active-SE's roughness reading was lost again: 1.041).
+# turning commands, *_detwalk_s1, Active-SE's roughness reading was lost again: 1.041). Last, 1M steps more
+# of that stage with the estimator's Adam step size decayed linearly to 0 (zoo.train --estimator-lr-schedule
+# linear): with a constant step size the estimator a stage ends with is one step of a noisy walk (seed 2:
+# its own friction loss 4.4x a fresh fit's, the estimate's spread at one mu twice the fit's); the recipe
+# trial active_detfit_anneal_s2, the same stage from the run before detfit, took seed 2's loss 0.087 -> 0.061.
 logs: logs/paper
 out: benchmarks/results/asmp/paper
 agents: trained_agents
@@ -39,6 +43,7 @@ stages:                                         # tag, zoo.train --stage, env st
   - {tag: detfit, stage: estimator, steps: 1000000, deterministic_rollouts: true,
      env_kwargs: ["command_vx_range:[1.0,1.0]", "command_vy_range:[0.0,0.0]", "command_yaw_range:[0.0,0.0]",
                   "tile_size:8.0", "tile_rows:4", "tile_cols:4"]}
+  - {tag: anneal, stage: estimator, steps: 1000000, deterministic_rollouts: true, estimator_lr_schedule: linear}
 staged: [passive, active, active_roughness, active_joint]
 stage_scored_seeds: []     # seeds whose intermediate stage is scored too; walk checks measure it on every seed
 main_loss: {active_roughness: roughness_loss}  # the loss a variant is meant to improve (the median seed's)
