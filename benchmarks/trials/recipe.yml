@@ -905,16 +905,3 @@ trials:
   before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged
   seed: 2
   walk_checks: 1000000
-- name: active_detfit_anneal3m_s2
-  env: ASMP-Go1-Active-v0
-  partner: passive_detfit_anneal_s2
-  warm_start: benchmarks/results/asmp/paper/runs/active_redraw_staged_s2/ppo/ASMP-Go1-Active-v0_1
-  steps: 3000000
-  stage: estimator
-  deterministic_rollouts: true
-  env_kwargs: *detfit_active_kwargs
-  params: *anneal_params
-  what: as active_detfit_anneal_s2, 3M steps
-  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged
-  seed: 2
-  walk_checks: 1000000
