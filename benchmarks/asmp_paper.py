@@ -159,7 +159,8 @@ def plan(
                     warm_start=str(branch.log_folder), stage=stage, deterministic_rollouts=deterministic,
                     estimator_lr_schedule=lr_schedule, before=before,
                     what=f"{branch.name}, then {STAGE_WHAT[stage]}{', acting deterministically' * deterministic}"
-                    f"{', its step size decayed to 0' * (lr_schedule == 'linear')}{''.join(f', {k}' for k in stage_kwargs)}",
+                    f"{', its step size decayed to 0' * (lr_schedule == 'linear')}"
+                    f"{''.join(f', {k}' for k in stage_kwargs)}",
                     scored=scored,
                 )  # fmt: skip
                 stage_runs.append(branch)

@@ -106,7 +106,7 @@ class ASMPExperimentManager(ExperimentManager):
                 norm.training = False
             if self.deterministic_rollouts:
                 act_deterministically(model)
-        report = {"stage": stage, "what": STAGES[stage], "learning_rate": model.learning_rate,
+        report: dict[str, Any] = {"stage": stage, "what": STAGES[stage], "learning_rate": model.learning_rate,
                   "deterministic_rollouts": self.deterministic_rollouts,
                   "estimator_lr_schedule": self.estimator_lr_schedule or "the config's"}  # fmt: skip
         source = self.warm_start or (os.path.dirname(self.trained_agent) if self.continue_training else None)
