@@ -74,6 +74,12 @@ def _value(argv: list[str], *flags: str) -> str | None:
     return None
 
 
+def _remove(argv: list[str], flag: str) -> None:
+    """Take ``flag`` and its value (``flag value`` or ``flag=value``) out of ``argv``: ours, not rl-zoo3's."""
+    i = next(i for i, a in enumerate(argv) if a == flag or a.startswith(flag + "="))
+    del argv[i : i + (1 if "=" in argv[i] else 2)]
+
+
 def run_env_id(run_dir: Path) -> str | None:
     """The env id of an rl-zoo3 run folder ``<env>_<N>``, or None if the name is not one."""
     name = run_dir.name.rsplit("_", 1)[0]
@@ -103,8 +109,7 @@ def build_argv(argv: list[str]) -> list[str]:
             raise SystemExit("--warm-start takes one run folder and does not combine with -i / --resume")
         if not Path(source).is_dir():
             raise SystemExit(f"--warm-start: run folder {source} does not exist")
-        i = next(i for i, a in enumerate(argv) if a == "--warm-start" or a.startswith("--warm-start="))
-        del argv[i : i + (1 if "=" in argv[i] else 2)]
+        _remove(argv, "--warm-start")
         ASMPExperimentManager.warm_start = source
     ASMPExperimentManager.stage = None
     if _has(argv, "--stage"):
@@ -113,8 +118,7 @@ def build_argv(argv: list[str]) -> list[str]:
             raise SystemExit(f"--stage takes one of {', '.join(STAGES)}, got {stage!r}")
         if ASMPExperimentManager.warm_start is None and not _has(argv, "-i", "--trained-agent"):
             raise SystemExit(f"--stage {stage} continues a trained run: pass --warm-start RUN (or -i / --resume)")
-        i = next(i for i, a in enumerate(argv) if a == "--stage" or a.startswith("--stage="))
-        del argv[i : i + (1 if "=" in argv[i] else 2)]
+        _remove(argv, "--stage")
         ASMPExperimentManager.stage = stage
     ASMPExperimentManager.deterministic_rollouts = "--deterministic-rollouts" in argv
     if ASMPExperimentManager.deterministic_rollouts:
@@ -126,16 +130,14 @@ def build_argv(argv: list[str]) -> list[str]:
         schedule = _value(argv, "--estimator-lr-schedule")
         if schedule not in ESTIMATOR_LR_SCHEDULES:
             raise SystemExit(f"--estimator-lr-schedule takes one of {', '.join(ESTIMATOR_LR_SCHEDULES)}, got {schedule!r}")
-        i = next(i for i, a in enumerate(argv) if a == "--estimator-lr-schedule" or a.startswith("--estimator-lr-schedule="))
-        del argv[i : i + (1 if "=" in argv[i] else 2)]
+        _remove(argv, "--estimator-lr-schedule")
         ASMPExperimentManager.estimator_lr_schedule = schedule
     ASMPExperimentManager.walk_check_every = None
     if _has(argv, "--walk-checks"):
         value = _value(argv, "--walk-checks")
         if value is None or not value.isdigit() or int(value) <= 0:
             raise SystemExit(f"--walk-checks takes a positive number of env steps, got {value!r}")
-        i = next(i for i, a in enumerate(argv) if a == "--walk-checks" or a.startswith("--walk-checks="))
-        del argv[i : i + (1 if "=" in argv[i] else 2)]
+        _remove(argv, "--walk-checks")
         ASMPExperimentManager.walk_check_every = int(value)
     algo = _value(argv, "--algo") or "ppo"
     if not _has(argv, "--algo"):
