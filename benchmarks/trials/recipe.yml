@@ -905,3 +905,184 @@ trials:
   before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged
   seed: 2
   walk_checks: 1000000
+# The roughness-rewarded variants given the annealed estimator stage (goal 3): from their branches, 1M steps
+# of the deterministic stage with the estimator's step size decayed to 0 (one stage, as the trial
+# active_detfit_anneal_s2: detfit and anneal in one), against the Passive-SE branch given the same stage.
+# With a constant step size the branch+detfit partners' own roughness R² went 0.82 / 0.14 / 0.39 over seeds
+# 0 / 1 / 2: the reading a stage ends with was erratic until the anneal.
+- name: passive_branch_detanneal_s0
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_s0/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_kwargs
+  what: passive_s0 (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
+  before: +10M passive_base_s0, +5M passive_s0
+  seed: 0
+  walk_checks: 1000000
+- name: active_roughness_detanneal_s0
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_branch_detanneal_s0
+  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_s0/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  what: active_roughness_s0 (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
+  before: +10M passive_base_s0, +5M active_roughness_s0
+  seed: 0
+  walk_checks: 1000000
+- name: active_joint_detanneal_s0
+  env: ASMP-Go1-ActiveJoint-v0
+  partner: passive_branch_detanneal_s0
+  warm_start: benchmarks/results/asmp/paper/runs/active_joint_s0/ppo/ASMP-Go1-ActiveJoint-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  what: active_joint_s0 (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
+  before: +10M passive_base_s0, +5M active_joint_s0
+  seed: 0
+  walk_checks: 1000000
+- name: passive_branch_detanneal_s1
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_s1/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_kwargs
+  what: passive_s1 (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
+  before: +10M passive_base_s1, +5M passive_s1
+  seed: 1
+  walk_checks: 1000000
+- name: active_roughness_detanneal_s1
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_branch_detanneal_s1
+  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_s1/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  what: active_roughness_s1 (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
+  before: +10M passive_base_s1, +5M active_roughness_s1
+  seed: 1
+  walk_checks: 1000000
+- name: active_joint_detanneal_s1
+  env: ASMP-Go1-ActiveJoint-v0
+  partner: passive_branch_detanneal_s1
+  warm_start: benchmarks/results/asmp/paper/runs/active_joint_s1/ppo/ASMP-Go1-ActiveJoint-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  what: active_joint_s1 (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
+  before: +10M passive_base_s1, +5M active_joint_s1
+  seed: 1
+  walk_checks: 1000000
+- name: passive_branch_detanneal_s2
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_s2/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_kwargs
+  what: passive_s2 (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
+  before: +10M passive_base_s2, +5M passive_s2
+  seed: 2
+  walk_checks: 1000000
+- name: active_roughness_detanneal_s2
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_branch_detanneal_s2
+  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_s2/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  what: active_roughness_s2 (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
+  before: +10M passive_base_s2, +5M active_roughness_s2
+  seed: 2
+  walk_checks: 1000000
+- name: active_joint_detanneal_s2
+  env: ASMP-Go1-ActiveJoint-v0
+  partner: passive_branch_detanneal_s2
+  warm_start: benchmarks/results/asmp/paper/runs/active_joint_s2/ppo/ASMP-Go1-ActiveJoint-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  what: active_joint_s2 (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
+  before: +10M passive_base_s2, +5M active_joint_s2
+  seed: 2
+  walk_checks: 1000000
+# The falls lever (goal 2) after the last stage: the paper queue's annealed Active-SE of seed 0 (8 falls on
+# mu >= 0.5 of 1152; its partner passive_anneal_s0 5) given 3M more steps of the policy stage (estimator
+# frozen: the policy fine-tunes against the annealed estimator it reads), on the terrain curriculum and, as
+# its control, without it (the seed-2 curriculum trial above had no such control). Only Active-SE: the
+# partner is the paper queue's unchanged passive_anneal_s0 (the time of one session).
+- name: active_anneal_policy_s0
+  env: ASMP-Go1-Active-v0
+  partner: paper/passive_anneal_s0
+  warm_start: benchmarks/results/asmp/paper/runs/active_anneal_s0/ppo/ASMP-Go1-Active-v0_1
+  steps: 3000000
+  stage: policy
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  what: active_anneal_s0, then 3M steps of policy stage (the control of the curriculum trial)
+  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal
+  seed: 0
+  walk_checks: 1000000
+- name: active_anneal_curriculum_s0
+  env: ASMP-Go1-Active-v0
+  partner: paper/passive_anneal_s0
+  warm_start: benchmarks/results/asmp/paper/runs/active_anneal_s0/ppo/ASMP-Go1-Active-v0_1
+  steps: 3000000
+  stage: policy
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - terrain_curriculum:True
+  what: active_anneal_s0, then 3M steps of policy stage on the terrain curriculum
+  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal
+  seed: 0
+  walk_checks: 1000000
+# Active-SE's own friction reading against its refit (goal 3: within 2x; the anneal stage leaves 2.5-2.9x):
+# the concurrent estimator learns with mu redrawn every 2 s, the refit on the grid's constant worlds. The
+# anneal stage of seed 1 again, from the paper queue's detfit run, with one mu per robot and episode (no
+# redraw); re-sensing (zoo.evaluate_resensing) says what that costs on a path of tiles.
+- name: active_anneal_noredraw_s1
+  env: ASMP-Go1-Active-v0
+  partner: paper/passive_anneal_s1
+  warm_start: benchmarks/results/asmp/paper/runs/active_detfit_s1/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  what: active_detfit_s1, then the anneal stage with one mu per robot and episode (no redraw)
+  before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit
+  seed: 1
+  walk_checks: 1000000
