@@ -1086,3 +1086,19 @@ trials:
   before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit
   seed: 1
   walk_checks: 1000000
+# The curriculum trial's policy moved away from its frozen estimator (own friction loss 0.087 -> 0.332, its
+# behaviour still informative: refit 0.037): the estimator caught up again with the annealed deterministic
+# stage in one (detfit and anneal in one, as active_detfit_anneal_s2).
+- name: active_anneal_curriculum_detanneal_s0
+  env: ASMP-Go1-Active-v0
+  partner: paper/passive_anneal_s0
+  warm_start: benchmarks/results/asmp/recipe/runs/active_anneal_curriculum_s0/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  what: active_anneal_curriculum_s0, then 1M steps of the deterministic estimator stage, the step size annealed to 0
+  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  seed: 0
+  walk_checks: 1000000
