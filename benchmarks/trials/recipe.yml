@@ -1102,3 +1102,32 @@ trials:
   before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   seed: 0
   walk_checks: 1000000
+# The partner through the same two stages (seed 0): passive_anneal_s0 on the terrain curriculum, then the
+# annealed estimator stage, so that the falls and losses of active_anneal_curriculum_detanneal_s0 are
+# compared with a Passive-SE staged alike.
+- name: passive_anneal_curriculum_s0
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_anneal_s0/ppo/ASMP-Go1-Passive-v0_1
+  steps: 3000000
+  stage: policy
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - terrain_curriculum:True
+  what: passive_anneal_s0, then 3M steps of policy stage on the terrain curriculum
+  before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal
+  seed: 0
+  walk_checks: 1000000
+- name: passive_anneal_curriculum_detanneal_s0
+  env: ASMP-Go1-Passive-v0
+  warm_start: logs/recipe/passive_anneal_curriculum_s0/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_kwargs
+  what: passive_anneal_curriculum_s0, then 1M steps of the deterministic estimator stage, the step size annealed to 0
+  before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  seed: 0
+  walk_checks: 1000000
