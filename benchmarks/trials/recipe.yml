@@ -1091,7 +1091,7 @@ trials:
 # stage in one (detfit and anneal in one, as active_detfit_anneal_s2).
 - name: active_anneal_curriculum_detanneal_s0
   env: ASMP-Go1-Active-v0
-  partner: paper/passive_anneal_s0
+  partner: passive_anneal_curriculum_detanneal_s0
   warm_start: benchmarks/results/asmp/recipe/runs/active_anneal_curriculum_s0/ppo/ASMP-Go1-Active-v0_1
   steps: 1000000
   stage: estimator
@@ -1121,7 +1121,7 @@ trials:
   walk_checks: 1000000
 - name: passive_anneal_curriculum_detanneal_s0
   env: ASMP-Go1-Passive-v0
-  warm_start: logs/recipe/passive_anneal_curriculum_s0/ppo/ASMP-Go1-Passive-v0_1
+  warm_start: benchmarks/results/asmp/recipe/runs/passive_anneal_curriculum_s0/ppo/ASMP-Go1-Passive-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
