@@ -83,13 +83,18 @@ class Stage(NamedTuple):
     env_kwargs: tuple[str, ...] = ()  # what the stage adds: they carry on to the stages after it
     deterministic_rollouts: bool = False  # zoo.train --deterministic-rollouts (an estimator stage only)
     estimator_lr_schedule: str | None = None  # zoo.train --estimator-lr-schedule (None: the config's)
+    drop_env_kwargs: tuple[str, ...] = ()  # keys of the carried kwargs this stage and those after it go without
+    scored: bool | None = None  # None: a policy stage and the last stage are scored (see plan)
 
 
 STAGES = tuple(
     Stage(s["tag"], s["stage"], int(s["steps"]), tuple(s.get("env_kwargs", ())), bool(s.get("deterministic_rollouts")),
-          s.get("estimator_lr_schedule"))
+          s.get("estimator_lr_schedule"), tuple(s.get("drop_env_kwargs", ())), s.get("scored"))
     for s in SCHEDULE["stages"]
 )  # fmt: skip
+for _st in STAGES:
+    if _st.scored is not None and not isinstance(_st.scored, bool):
+        raise ValueError(f"{SCHEDULE_FILE}: stage {_st.tag}: scored is true, false or absent, not {_st.scored!r}")
 STAGED = tuple(SCHEDULE["staged"])  # No-SE's policy never reads the estimate: not staged
 STAGE_SCORED_SEEDS = tuple(SCHEDULE["stage_scored_seeds"])
 VARIANTS = dict(SCHEDULE["variants"])  # label -> env id
@@ -149,18 +154,21 @@ def plan(
             if v not in staged:
                 continue
             before = f"{branch.before}, +{branch_steps / 1e6:g}M {branch.name}"
-            for i, (tag, stage, n, stage_kwargs, deterministic, lr_schedule) in enumerate(Stage(*st) for st in stages):
+            for i, spec in enumerate(Stage(*st) for st in stages):
+                tag, stage, n, stage_kwargs, deterministic, lr_schedule, drop, scored = spec
                 # a policy stage ends a fit / fine-tune pair; the last stage is what a variant ends as
-                scored = stage == "policy" or i == len(stages) - 1 or s in scored_seeds
-                # a stage is the run before it, continued: same env, seed and kwargs
+                if scored is None:
+                    scored = stage == "policy" or i == len(stages) - 1 or s in scored_seeds
+                # a stage is the run before it, continued: same env, seed and kwargs, less those it drops
+                carried = tuple(k for k in branch.env_kwargs if k.split(":", 1)[0] not in drop)
                 branch = dataclasses.replace(
                     branch, name=f"{v}_{tag}_s{s}", partner=f"passive_{tag}_s{s}", steps=n,
-                    env_kwargs=(*branch.env_kwargs, *stage_kwargs),
+                    env_kwargs=(*carried, *stage_kwargs),
                     warm_start=str(branch.log_folder), stage=stage, deterministic_rollouts=deterministic,
                     estimator_lr_schedule=lr_schedule, before=before,
                     what=f"{branch.name}, then {STAGE_WHAT[stage]}{', acting deterministically' * deterministic}"
                     f"{', its step size decayed to 0' * (lr_schedule == 'linear')}"
-                    f"{''.join(f', {k}' for k in stage_kwargs)}",
+                    f"{''.join(f', {k}' for k in stage_kwargs)}{', without ' + ', '.join(drop) if drop else ''}",
                     scored=scored,
                 )  # fmt: skip
                 stage_runs.append(branch)

@@ -82,6 +82,10 @@ def test_the_plan_branches_every_variant_from_its_seeds_base():
         assert t.deterministic_rollouts == spec.deterministic_rollouts == ("--deterministic-rollouts" in t.command())
         schedule = " ".join(t.command()).partition("--estimator-lr-schedule ")[2].split(" ")[0] or None
         assert t.estimator_lr_schedule == spec.estimator_lr_schedule == schedule
+        # a stage goes without the kwargs it drops, unless it sets them again; a stage may opt out of scoring
+        keys = {k.split(":", 1)[0] for k in t.env_kwargs}
+        assert not (set(spec.drop_env_kwargs) - {k.split(":", 1)[0] for k in spec.env_kwargs}) & keys
+        assert spec.scored is None or t.scored == spec.scored
     staged = [t for t in runs if asmp_paper.stage_of(t) != "branch"]
     assert len(staged) == 2 * len(asmp_paper.STAGED) * len(asmp_paper.STAGES)  # every staged variant, both seeds
     assert not any(t.name.startswith("nose") for t in staged)  # No-SE's policy never reads the estimate
@@ -90,6 +94,22 @@ def test_the_plan_branches_every_variant_from_its_seeds_base():
     tags = [tag for tag, *_ in asmp_paper.STAGES]
     assert redrawn == {f"{v}_{tag}" for v in asmp_paper.STAGED for tag in tags[tags.index("redraw") :]}
     assert {asmp_paper.stage_of(t) for t in staged} == {tag for tag, *_ in asmp_paper.STAGES}
+
+
+def test_a_stage_drops_the_carried_kwargs_it_names_and_may_go_unscored():
+    stages = (("detfit", "estimator", 256, ("tile_size:8.0", "command_vx_range:[1.0,1.0]"), True),
+              ("curriculum", "policy", 512, ("terrain_curriculum:True",), False, None, ("tile_size", "command_vx_range"),
+               False),
+              ("curriculum_anneal", "estimator", 256, ("tile_size:8.0",), True, "linear", ("terrain_curriculum",)))  # fmt: skip
+    runs = {t.name: t for t in asmp_paper.plan(seeds=(0,), stages=stages, staged=("active",))}
+    detfit, curriculum, last = (runs[f"active_{tag}_s0"] for tag in ("detfit", "curriculum", "curriculum_anneal"))
+    assert "tile_size:8.0" in detfit.env_kwargs and "command_vx_range:[1.0,1.0]" in detfit.env_kwargs
+    assert not any(k.startswith(("tile_size", "command_vx_range")) for k in curriculum.env_kwargs)
+    assert "terrain_curriculum:True" in curriculum.env_kwargs and "friction_source:'robot'" in curriculum.env_kwargs
+    assert not any(k.startswith("terrain_curriculum") for k in last.env_kwargs)
+    assert "tile_size:8.0" in last.env_kwargs and "command_vx_range:[1.0,1.0]" not in last.env_kwargs
+    assert not curriculum.scored and last.scored  # a policy stage is scored unless the schedule says not
+    assert "without tile_size, command_vx_range" in curriculum.what
 
 
 @pytest.fixture(scope="module")

@@ -41,9 +41,15 @@ stages:                                         # tag, zoo.train --stage, env st
   - {tag: redraw, stage: estimator, steps: 1000000, env_kwargs: ["friction_redraw_s:2.0"]}
   - {tag: redraw_staged, stage: policy, steps: 3000000}   # (the redraw carries on from the stage before)
   - {tag: detfit, stage: estimator, steps: 1000000, deterministic_rollouts: true,
-     env_kwargs: ["command_vx_range:[1.0,1.0]", "command_vy_range:[0.0,0.0]", "command_yaw_range:[0.0,0.0]",
-                  "tile_size:8.0", "tile_rows:4", "tile_cols:4"]}
+     env_kwargs: &straight_8m ["command_vx_range:[1.0,1.0]", "command_vy_range:[0.0,0.0]", "command_yaw_range:[0.0,0.0]",
+                               "tile_size:8.0", "tile_rows:4", "tile_cols:4"]}
   - {tag: anneal, stage: estimator, steps: 1000000, deterministic_rollouts: true, estimator_lr_schedule: linear}
+  # against the falls: the policy on the terrain curriculum (sampled commands and 2 m tiles again), then the
+  # annealed estimator stage once more for the estimator the fine-tuned policy lost (not scored in between)
+  - {tag: curriculum, stage: policy, steps: 3000000, scored: false, env_kwargs: ["terrain_curriculum:True"],
+     drop_env_kwargs: [command_vx_range, command_vy_range, command_yaw_range, tile_size, tile_rows, tile_cols]}
+  - {tag: curriculum_anneal, stage: estimator, steps: 1000000, deterministic_rollouts: true,
+     estimator_lr_schedule: linear, env_kwargs: *straight_8m, drop_env_kwargs: [terrain_curriculum]}
 staged: [passive, active, active_roughness, active_joint]
 stage_scored_seeds: []     # seeds whose intermediate stage is scored too; walk checks measure it on every seed
 main_loss: {active_roughness: roughness_loss}  # the loss a variant is meant to improve (the median seed's)
