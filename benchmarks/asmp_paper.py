@@ -22,7 +22,7 @@ not see the estimate, has its own base. Every run checks itself on held-out robo
 scored by ``zoo.evaluate_estimation`` (Figure 5's histograms, Figure 8's table). Then the staged
 variants' branches go through ``STAGES`` (``zoo.train --stage``), both partners alike, and the
 tables, figures and agents use each variant's last stage. One seed is two bases and five branches,
-about 45M env steps (2 h on a 2-core CPU), and 16M more for the stages of four variants.
+about 45M env steps (2 h on a 2-core CPU), and 14M more for the stages of each staged variant.
 
 Resumable at every level: a finished run is not trained again, an interrupted one goes on from its
 newest checkpoint, an evaluation file is reused; what finished stays whatever fails later. The log

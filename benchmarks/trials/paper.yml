@@ -19,6 +19,13 @@
 # linear): with a constant step size the estimator a stage ends with is one step of a noisy walk (seed 2:
 # its own friction loss 4.4x a fresh fit's, the estimate's spread at one mu twice the fit's); the recipe
 # trial active_detfit_anneal_s2, the same stage from the run before detfit, took seed 2's loss 0.087 -> 0.061.
+# Then, against the falls (Active-SE fell 8 / 5 / 4 of 1152 robots on mu >= 0.5 after anneal, Passive-SE
+# 5 / 2 / 0): 3M steps of the policy stage on the terrain curriculum of legged_gym (terrain_curriculum, with the
+# training's sampled commands and 2 m tiles again), then the annealed estimator stage once more, for the
+# estimator the fine-tuned policy has lost. On seed 0 (recipe trials active_anneal_curriculum_s0 and
+# active_anneal_policy_s0) the curriculum took Active-SE's falls 8 -> 2, the same 3M steps without it 8 -> 10;
+# its own friction loss went 0.087 -> 0.332, and the annealed stage after it 0.069. Seed 0's two stages of both
+# partners are those recipe trials, linked in runs/ (the same zoo.train commands but for the log folder).
 logs: logs/paper
 out: benchmarks/results/asmp/paper
 agents: trained_agents
