@@ -56,15 +56,20 @@ class Agent:
     estimator: Estimator | None
     task_kwargs: dict[str, Any] = field(default_factory=dict)
 
+    def world_kwargs(self, **overrides: Any) -> dict[str, Any]:
+        """The task kwargs of the agent's world, ``TRAINING_SCHEDULES`` left out, with ``overrides``
+        (for ``gym.make`` of its id as for ``make_env``: a flat world, say, which the terrain
+        curriculum's rough bands would refuse)."""
+        return {k: v for k, v in self.task_kwargs.items() if k not in TRAINING_SCHEDULES} | overrides
+
     def make_env(self, num_envs: int, seed: int, **overrides: Any) -> VecEnv:
-        """A batched env like the training one (frozen normalisation, ``TRAINING_SCHEDULES``
-        left out), with task overrides.
+        """A batched env like the training one (frozen normalisation, ``world_kwargs``), with task
+        overrides.
 
         Its observation is the policy's alone: a privileged critic's part is left out (the
         policy pads it and never reads it), so the agent is evaluated on what a robot senses.
         """
-        kwargs = {k: v for k, v in self.task_kwargs.items() if k not in TRAINING_SCHEDULES} | overrides
-        base = Go1SB3VecEnv(num_envs=num_envs, seed=seed, info_keys=(), **kwargs)
+        base = Go1SB3VecEnv(num_envs=num_envs, seed=seed, info_keys=(), **self.world_kwargs(**overrides))
         env: VecEnv = base
         if self.estimation is not None and self.estimator is not None:
             env = EstimatorVecEnv(base, dataclasses.replace(self.estimation, privileged_critic=False), self.estimator)

@@ -45,7 +45,7 @@ def test_shipped_agent_walks_in_gym_make_with_its_estimator_checkpoint(variant):
     folder = AGENTS / SHIPPED[variant]["folder"]
     agent = load_agent(folder)
     # The id's own env with the run's task settings and the shipped estimator, on flat ground at μ = 1.
-    kwargs = {**agent.task_kwargs, "roughness_levels": None, "friction_range": (1.0, 1.0), "command": (1.0, 0.0, 0.0)}
+    kwargs = agent.world_kwargs(roughness_levels=None, friction_range=(1.0, 1.0), command=(1.0, 0.0, 0.0))
     env = gym.make(agent.env_id, estimator_path=str(folder / "estimator.pt"), **kwargs)
     loaded = env.get_wrapper_attr("estimator").state_dict()
     for name, value in agent.estimator.state_dict().items():
@@ -71,6 +71,8 @@ def test_an_agent_trained_with_a_schedule_is_evaluated_in_the_world_asked_for():
     agent = load_agent(AGENTS / SHIPPED["active"]["folder"])
     agent.task_kwargs = {**agent.task_kwargs, "friction_source": "robot", "friction_redraw_s": 0.1,
                          "terrain_curriculum": True}  # fmt: skip
+    assert agent.world_kwargs()["friction_source"] == "robot" and "terrain_curriculum" not in agent.world_kwargs()
+    assert agent.world_kwargs(terrain_curriculum=True)["terrain_curriculum"]  # asked for explicitly
     for overrides in ({"friction_source": "type"}, {}):
         config = batched_base(agent.make_env(2, 0, tile_rows=4, tile_cols=4, **overrides)).config
         assert config.friction_redraw_s is None and not config.terrain_curriculum
