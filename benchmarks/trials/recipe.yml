@@ -1131,3 +1131,37 @@ trials:
   before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   seed: 0
   walk_checks: 1000000
+# A longer curriculum against the falls (seed 2, where the paper queue's 3M-step curriculum stage left
+# Active-SE's falls at 4 of 1152, its partner 1): 3M steps more of the policy stage on the terrain
+# curriculum from the queue's curriculum run, then the annealed estimator stage; compared with the queue's
+# passive_curriculum_anneal_s2 (not staged alike: this is a lever at one seed).
+- name: active_curriculum_long_s2
+  env: ASMP-Go1-Active-v0
+  partner: paper/passive_curriculum_anneal_s2
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s2/ppo/ASMP-Go1-Active-v0_1
+  steps: 3000000
+  stage: policy
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - terrain_curriculum:True
+  what: the paper queue's active_curriculum_s2, then 3M steps more of the policy stage on the terrain curriculum
+  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  seed: 2
+  walk_checks: 1000000
+- name: active_curriculum_long_detanneal_s2
+  env: ASMP-Go1-Active-v0
+  partner: paper/passive_curriculum_anneal_s2
+  warm_start: benchmarks/results/asmp/recipe/runs/active_curriculum_long_s2/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  what: active_curriculum_long_s2, then 1M steps of the deterministic estimator stage, the step size annealed to 0
+  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +6M curriculum
+  seed: 2
+  walk_checks: 1000000
