@@ -1,6 +1,6 @@
 """Active-SE recipe trials: train each trial with ``zoo.train``, score it with ``zoo.evaluate_estimation``.
 
-    python benchmarks/asmp_recipe.py run passive_robot active_robot   # train + evaluate, in order
+    python benchmarks/asmp_recipe.py run passive_robot active_robot   # train, evaluate and keep, in order
     python benchmarks/asmp_recipe.py table                            # the markdown trial table
     python benchmarks/asmp_recipe.py list                             # the trials and their commands
 
@@ -13,7 +13,9 @@ constant-μ grid of ``asmp_envs.estimation.evaluation``. The ``setup_*`` rows ar
 10M-step runs of ``benchmarks/results/asmp/setup/`` (their evaluation files are read from there).
 
 Resumable: a trial whose final model exists is not trained again, one whose evaluation file exists
-is not evaluated again, and an interrupted training resumes from its newest checkpoint. Training
+is not evaluated again, and an interrupted training resumes from its newest checkpoint. A finished
+trial is kept in ``benchmarks/results/asmp/recipe/runs/<name>/`` (committed: the log folders may not
+outlive a session), and a trial that warm-starts from a kept one starts from there. Training
 minutes and steps go to ``benchmarks/results/asmp/recipe/trials.json``.
 """
 
@@ -26,7 +28,7 @@ from pathlib import Path
 
 import yaml
 
-from zoo.experiments import ROOT, evaluate, load_trials, stage_tag, train, trials_log
+from zoo.experiments import ROOT, load_trials, run, stage_tag, trials_log
 
 OUT = ROOT / "benchmarks" / "results" / "asmp" / "recipe"
 SETUP = ROOT / "benchmarks" / "results" / "asmp" / "setup" / "estimation"
@@ -120,9 +122,7 @@ def main(argv: list[str] | None = None) -> None:
     elif args.action == "table":
         print(table())
     else:
-        for name in args.trials:
-            train(TRIALS[name])
-            evaluate(TRIALS[name])
+        run([TRIALS[name] for name in args.trials], among=list(TRIALS.values()))
         print(table())
 
 

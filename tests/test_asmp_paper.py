@@ -206,3 +206,25 @@ def test_agents_are_packaged_loadable_with_evaluation_and_video(tiny):
     assert all(f"`{entry['folder']}`" in readme for entry in chosen.values())
     asmp_paper.agents(runs, dest=tmp / "agents", quick=True)  # again: the table is replaced, not repeated
     assert (tmp / "agents" / "README.md").read_text().count(asmp_paper.BEGIN) == 1
+
+
+def test_recipe_run_trains_scores_and_keeps_a_trial_from_its_kept_source_and_skips_a_kept_one(tmp_path, monkeypatch):
+    queue = tmp_path / "recipe.yml"
+    queue.write_text(
+        "trials:\n"
+        "- {name: first, env: ASMP-Go1-Active-v0, warm_start: null}\n"
+        f"- {{name: second, env: ASMP-Go1-Active-v0, warm_start: {tmp_path}/logs/first/ppo/ASMP-Go1-Active-v0_1}}\n"
+    )
+    trials = experiments.load_trials(queue, logs=tmp_path / "logs", out=tmp_path / "out")
+    first = experiments.kept(trials["first"])  # kept by an earlier session: its logs are gone
+    first.mkdir(parents=True)
+    (first / "ASMP-Go1-Active-v0.zip").write_bytes(b"")
+    (tmp_path / "out" / "estimation").mkdir()
+    (tmp_path / "out" / "estimation" / "first.json").write_text("{}")
+    calls = []
+    for step in ("train", "evaluate", "keep"):
+        monkeypatch.setattr(experiments, step, lambda t, *a, step=step, **k: calls.append((step, t.name, t.warm_start)))
+    monkeypatch.setattr(asmp_recipe, "TRIALS", trials)
+    asmp_recipe.main(["run", "first", "second"])
+    start = experiments.shown_path(first)  # the kept folder, not the log folder that is gone
+    assert calls == [("train", "second", start), ("evaluate", "second", start), ("keep", "second", start)]

@@ -252,10 +252,13 @@ def slim_model(src: Path, dest: Path) -> None:
     dest.with_suffix(".tmp").replace(dest)
 
 
-def run(runs: list[Trial], eval_args: tuple[str, ...] = ()) -> None:
+def run(runs: list[Trial], eval_args: tuple[str, ...] = (), among: list[Trial] | None = None) -> None:
+    """Train, score and keep each of ``runs`` in order, skipping what is kept. Warm starts resolve
+    ``among`` the runs of the whole queue (default ``runs``): one may start from a kept run it does not train."""
+    among = runs if among is None else among
     for t in runs:
-        t = resolved(t, runs)
-        if is_kept(t) and (not is_base(t) or all(is_kept(b) for b in branches_of(t, runs))):
+        t = resolved(t, among)
+        if is_kept(t) and (not is_base(t) or all(is_kept(b) for b in branches_of(t, among))):
             print(f"{t.name}: kept in {kept(t)}")
             continue
         train(t)
