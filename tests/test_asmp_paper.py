@@ -30,7 +30,10 @@ asmp_recipe = _driver("asmp_recipe")
 
 
 # the tiny queue's stages: the redraw pair of the schedule, shortened (a stage's env kwargs carry on to the next)
-TINY_STAGES = (("redraw", "estimator", 256, ("friction_redraw_s:2.0",), True), ("redraw_staged", "policy", 512, (), False))
+TINY_STAGES = (
+    ("redraw", "estimator", 256, ("friction_redraw_s:2.0",), True),
+    ("redraw_staged", "policy", 512, (), False),
+)
 TINY_EVAL = ("--frictions", "0.5", "2.0", "--roughness", "0", "--robots", "4", "--seconds", "2", "--no-tiled",
              "--refit-max-epochs", "2")  # fmt: skip
 
@@ -97,10 +100,20 @@ def test_the_plan_branches_every_variant_from_its_seeds_base():
 
 
 def test_a_stage_drops_the_carried_kwargs_it_names_and_may_go_unscored():
-    stages = (("detfit", "estimator", 256, ("tile_size:8.0", "command_vx_range:[1.0,1.0]"), True),
-              ("curriculum", "policy", 512, ("terrain_curriculum:True",), False, None, ("tile_size", "command_vx_range"),
-               False),
-              ("curriculum_anneal", "estimator", 256, ("tile_size:8.0",), True, "linear", ("terrain_curriculum",)))  # fmt: skip
+    stages = (
+        ("detfit", "estimator", 256, ("tile_size:8.0", "command_vx_range:[1.0,1.0]"), True),
+        (
+            "curriculum",
+            "policy",
+            512,
+            ("terrain_curriculum:True",),
+            False,
+            None,
+            ("tile_size", "command_vx_range"),
+            False,
+        ),
+        ("curriculum_anneal", "estimator", 256, ("tile_size:8.0",), True, "linear", ("terrain_curriculum",)),
+    )
     runs = {t.name: t for t in asmp_paper.plan(seeds=(0,), stages=stages, staged=("active",))}
     detfit, curriculum, last = (runs[f"active_{tag}_s0"] for tag in ("detfit", "curriculum", "curriculum_anneal"))
     assert "tile_size:8.0" in detfit.env_kwargs and "command_vx_range:[1.0,1.0]" in detfit.env_kwargs

@@ -222,4 +222,5 @@ def test_the_grid_and_the_cost_functions_lay_out_their_own_world_whatever_the_ag
         agent = _WorldOnly()
         with pytest.raises(StopIteration):
             call(agent)
-        assert (agent.overrides["tile_size"], agent.overrides["tile_rows"], agent.overrides["tile_cols"]) == (2.0, 16, 16)
+        tiles = (agent.overrides["tile_size"], agent.overrides["tile_rows"], agent.overrides["tile_cols"])
+        assert tiles == (2.0, 16, 16)

@@ -129,7 +129,8 @@ def build_argv(argv: list[str]) -> list[str]:
     if _has(argv, "--estimator-lr-schedule"):
         schedule = _value(argv, "--estimator-lr-schedule")
         if schedule not in ESTIMATOR_LR_SCHEDULES:
-            raise SystemExit(f"--estimator-lr-schedule takes one of {', '.join(ESTIMATOR_LR_SCHEDULES)}, got {schedule!r}")
+            known = ", ".join(ESTIMATOR_LR_SCHEDULES)
+            raise SystemExit(f"--estimator-lr-schedule takes one of {known}, got {schedule!r}")
         _remove(argv, "--estimator-lr-schedule")
         ASMPExperimentManager.estimator_lr_schedule = schedule
     ASMPExperimentManager.walk_check_every = None

@@ -17,7 +17,6 @@ from asmp_envs.estimation.estimator import OUTPUT_NAMES
 from asmp_envs.estimation.training import find_estimator_env
 from asmp_envs.tasks.config import FRICTION_MAX, ROUGHNESS_MAX
 
-
 # The grid's constant worlds are 16 x 16 tiles of this size (32 m), whatever tiles the agent trained on:
 # an agent's own tile_size would otherwise carry over (a stage trained on 8 m tiles was scored on a 128 m world).
 GRID_TILE_SIZE = 2.0

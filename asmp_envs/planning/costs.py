@@ -61,7 +61,8 @@ def measure_speeds(
     rows = cols = 16  # 32 m: 20 s at 1 m/s from the spawn line stays off the edge
     env = agent.make_env(
         n, seed, command=(command_vx, 0.0, 0.0), episode_length_s=seconds, payload_mass=payload_mass,
-        world_seed=world_seed, tile_rows=rows, tile_cols=cols, tile_size=2.0, roughness_levels=None, tile_roughness=None,
+        world_seed=world_seed, tile_rows=rows, tile_cols=cols, tile_size=2.0, roughness_levels=None,
+        tile_roughness=None,
     )  # fmt: skip
     base = batched_base(env)
     task = base.task
