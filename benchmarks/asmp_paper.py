@@ -277,22 +277,24 @@ def _fmt(m: tuple[float, float, float], digits: int = 2) -> str:
 def figure8_table(summary: dict) -> str:
     lines = [
         "| variant | seeds | friction loss, on-policy / refit (÷ Passive-SE) | roughness loss, on-policy / refit "
-        "(÷ Passive-SE) | torque penalty | foot slip (m/s) | \\|vx − 1\\| (m/s) | falls μ ≥ 0.5 | paper: friction / "
-        "roughness / torque |",
+        "(÷ Passive-SE) | torque penalty | foot slip (m/s) | \\|vx − 1\\| (m/s) | falls μ ≥ 0.5 (per seed) | "
+        "paper: friction / roughness / torque |",
         "|" + "---|" * 9,
     ]
     for v in FIGURE8:
         if v not in summary:
             continue
         m, p = summary[v]["mean_and_interval"], PAPER_FIGURE8[v]
-        falls = sum(r["falls_at_mu_ge_half"] for r in summary[v]["per_seed"].values())
-        robots = sum(r["robots"] for r in summary[v]["per_seed"].values())
+        per_seed = [summary[v]["per_seed"][seed] for seed in sorted(summary[v]["per_seed"])]
+        falls = sum(r["falls_at_mu_ge_half"] for r in per_seed)
+        robots = sum(r["robots"] for r in per_seed)
+        by_seed = " / ".join(str(r["falls_at_mu_ge_half"]) for r in per_seed)  # the goal is per seed
         cells = [
             f"`{VARIANTS[v]}` ({summary[v]['stage']})", str(len(summary[v]["seeds"])),
             f"{_fmt(m['on_policy_friction_loss_ratio'])} / {_fmt(m['refit_friction_loss_ratio'])}",
             f"{_fmt(m['on_policy_roughness_loss_ratio'])} / {_fmt(m['refit_roughness_loss_ratio'])}",
             _fmt(m["torque_penalty"]), _fmt(m["foot_slip_speed"], 3), _fmt(m["speed_error"], 3),
-            f"{falls} of {robots}",
+            f"{falls} of {robots} ({by_seed})",
             f"{p['friction_loss']:.2f} / {p['roughness_loss']:.2f} / {p['torque_penalty']:.2f}",
         ]  # fmt: skip
         lines.append("| " + " | ".join(cells) + " |")

@@ -193,6 +193,8 @@ def test_tiny_queue_trains_evaluates_and_draws_both_figures(tiny, monkeypatch):
     for env_id in asmp_paper.VARIANTS.values():
         assert f"`{env_id}`" in table
     assert "0.47 / 1.06 / -0.87" in table  # the paper's numbers beside ours
+    falls, robots = active["falls_at_mu_ge_half"], active["robots"]
+    assert f"| {falls} of {robots} ({falls}) |" in table  # the falls of each seed beside their sum
     assert (tmp / "out" / "figure5.png").stat().st_size > 10_000
 
 
