@@ -1165,3 +1165,38 @@ trials:
   before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +6M curriculum
   seed: 2
   walk_checks: 1000000
+# A lower estimation-reward weight in the curriculum's policy stage against the falls (seed 2: the paper
+# queue's curriculum pair left Active-SE at 4 falls of 1152 on mu >= 0.5, its partner at 1; all of them on
+# the 4 cm world, at mu 1.5-2.75, where the weight -3 reward pays most for probing): the paper queue's
+# active_curriculum_s2 with weight -1 in place of -3, then the annealed estimator stage (whose reward the
+# frozen policy does not see).
+- name: active_curriculum_w1_s2
+  env: ASMP-Go1-Active-v0
+  partner: paper/passive_curriculum_anneal_s2
+  warm_start: benchmarks/results/asmp/paper/runs/active_anneal_s2/ppo/ASMP-Go1-Active-v0_1
+  steps: 3000000
+  stage: policy
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-1.0
+  - friction_redraw_s:2.0
+  - terrain_curriculum:True
+  what: the paper queue's active_anneal_s2, then 3M steps of the policy stage on the terrain curriculum, estimation weight −1 (not −3)
+  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal
+  seed: 2
+  walk_checks: 1000000
+- name: active_curriculum_w1_detanneal_s2
+  env: ASMP-Go1-Active-v0
+  partner: paper/passive_curriculum_anneal_s2
+  warm_start: benchmarks/results/asmp/recipe/runs/active_curriculum_w1_s2/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  what: active_curriculum_w1_s2, then 1M steps of the deterministic estimator stage, the step size annealed to 0
+  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (w −1)
+  seed: 2
+  walk_checks: 1000000
