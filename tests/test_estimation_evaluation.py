@@ -9,7 +9,7 @@ import torch
 from asmp_envs.envs.vector import Go1SB3VecEnv
 from asmp_envs.estimation.concurrent import EstimationConfig
 from asmp_envs.estimation.estimator import Estimator
-from asmp_envs.estimation.evaluation import compare, evaluate_agent
+from asmp_envs.estimation.evaluation import compare, continuous_rollouts, evaluate_agent
 from asmp_envs.estimation.metrics import falls_by_condition, on_policy_metrics, spearman
 from asmp_envs.estimation.refit import Histories
 from asmp_envs.estimation.rollouts import EvaluationGrid, Rollout, contact_slip, foot_slip_speeds, rollout
@@ -74,6 +74,25 @@ def test_evaluate_agent_reports_both_measures_and_compare_gives_ratios():
     assert table["active"]["on_policy_grid_friction_loss_ratio"] == pytest.approx(0.5)
     with pytest.raises(ValueError, match="reference"):
         compare({"passive": res}, "nope")
+
+
+def test_continuous_refit_fits_on_drawn_mu_and_scores_the_same_held_out_robots():
+    res = evaluate_agent(StandingAgent(), GRID, {"max_epochs": 1, "stride": 1}, show_progress=False,
+                         continuous_refit=True)  # fmt: skip
+    grid_fit, cont = res["refit"], res["refit_continuous"]
+    assert cont["grid"]["samples"] == grid_fit["grid"]["samples"]  # the same held-out robots and steps
+    assert [x["mu"] for x in cont["grid"]["friction_by_mu"]] == [0.5, 2.0]
+    assert cont["fitted_on"] == ["roughness 0 m", "roughness 0.02 m", "tiled"]
+    assert grid_fit["fitted_on"] == "the scored rollouts' other robots"
+    rolls = continuous_rollouts(StandingAgent(), GRID, show_progress=False)
+    for r in rolls:  # μ drawn per robot from the grid's range, not its two values
+        assert r.robot_mu.shape == (10,) and len(np.unique(r.robot_mu)) == 10
+        assert 0.5 <= r.robot_mu.min() and r.robot_mu.max() <= 2.0
+        np.testing.assert_allclose(r.target[4:, :, 0], np.broadcast_to(r.robot_mu, (16, 10)), rtol=1e-6)
+    with pytest.raises(ValueError, match="tiled world"):
+        rollout(StandingAgent(), GRID, None, show_progress=False, mus=np.ones(10))
+    with pytest.raises(ValueError, match="mus must"):
+        rollout(StandingAgent(), GRID, 0.0, show_progress=False, mus=np.array([0.5, -1.0]))
 
 
 def test_sampled_commands_score_the_speed_error_against_each_robots_own_command():

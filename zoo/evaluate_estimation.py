@@ -54,6 +54,9 @@ def main(argv: list[str] | None = None) -> dict:
     p.add_argument("--refit-seed", type=int, default=0, help="the refit's initialisation and batch order")
     p.add_argument("--refit-max-epochs", type=int, default=30,
                    help="the refit's epochs (its learning rate is cosine-annealed to 0 over them)")  # fmt: skip
+    p.add_argument("--continuous-refit", action="store_true",
+                   help="also fit the refit on rollouts with μ drawn from the grid's range per robot (not the "
+                   "grid's 12 values) and score it on the same held-out robots: refit_continuous")  # fmt: skip
     p.add_argument("--force", action="store_true", help="recompute runs that already have a result file")
     p.add_argument("--no-summary", action="store_true",
                    help="write each run's JSON only (no summary.json, no figures): for drivers that score one run "
@@ -78,14 +81,15 @@ def main(argv: list[str] | None = None) -> dict:
         if path.is_file() and not args.force:
             cached = json.loads(path.read_text())
             same_grid = cached.get("grid") == json.loads(json.dumps(grid.to_dict()))
-            if same_grid and cached.get("run") == shown_path(run_dir):
+            complete = "refit_continuous" in cached or not args.continuous_refit
+            if same_grid and complete and cached.get("run") == shown_path(run_dir):
                 print(f"{label}: reusing {path}")
                 results[label] = cached
                 continue
         agent = load_agent(run_dir, args.model)
         print(f"{label}: evaluating {run_dir} ({agent.env_id})")
         refit_kwargs = {"stride": args.refit_stride, "max_epochs": args.refit_max_epochs, "seed": args.refit_seed}
-        r = evaluate_agent(agent, grid, refit_kwargs)
+        r = evaluate_agent(agent, grid, refit_kwargs, continuous_refit=args.continuous_refit)
         r.update(run=shown_path(run_dir), model=shown_path(agent.model_path), env_id=agent.env_id, label=label)
         path.write_text(json.dumps(r, indent=1, default=float) + "\n")
         results[label] = r

@@ -11,6 +11,8 @@ same μ and the same roughness; one μ per robot) and on tiled worlds like the t
   estimator of the same architecture is fitted on the training robots on a fixed schedule, the
   epoch with the lowest validation loss is kept, and it is scored on held-out robots. A variant
   is then judged by what its behaviour reveals, not by how well its concurrent estimator trained.
+  Optionally (``continuous_refit``) a second refit fitted on other rollouts of the same behaviour
+  with μ drawn per robot from the grid's continuous range, scored on the same held-out robots.
 
 The parts: ``rollouts`` (the grid and the frozen-policy rollouts), ``metrics`` (the scores,
 both measures through one ``estimate_scores``), ``refit`` (the fresh estimator), ``plots``;
@@ -33,15 +35,41 @@ from __future__ import annotations
 import time
 from typing import Any
 
+import numpy as np
+
 from asmp_envs.estimation.metrics import TORQUE_CONVENTION, on_policy_metrics
 from asmp_envs.estimation.refit import refit
 from asmp_envs.estimation.rollouts import EvaluationGrid, rollout
 
+CONTINUOUS_SEED_OFFSET = 1  # the continuous-μ rollouts' env seed and μ draws: the grid's seed + this
+
+
+def continuous_rollouts(agent, grid: EvaluationGrid, show_progress: bool = True) -> list:
+    """One rollout per grid roughness with as many robots as the grid world, each robot's μ drawn
+    from U(min, max) of the grid's frictions (the concurrent estimator's training draws μ from a
+    continuous range too), with another env seed than the grid's."""
+    seed = grid.seed + CONTINUOUS_SEED_OFFSET
+    rng = np.random.default_rng(seed)
+    n = len(grid.frictions) * grid.robots
+    lo, hi = min(grid.frictions), max(grid.frictions)
+    return [rollout(agent, grid, r, show_progress, mus=rng.uniform(lo, hi, n), seed=seed) for r in grid.roughness]
+
 
 def evaluate_agent(
-    agent, grid: EvaluationGrid, refit_kwargs: dict[str, Any] | None = None, show_progress: bool = True
+    agent,
+    grid: EvaluationGrid,
+    refit_kwargs: dict[str, Any] | None = None,
+    show_progress: bool = True,
+    continuous_refit: bool = False,
 ) -> dict[str, Any]:
-    """On-policy and data-informativeness results of one agent on ``grid``."""
+    """On-policy and data-informativeness results of one agent on ``grid``.
+
+    ``continuous_refit`` adds ``refit_continuous``: the same refit fitted on ``continuous_rollouts``
+    (and the tiled world) in place of the grid's other robots, scored on the same held-out robots.
+    The grid's held-out robots share their 12 μ values with the robots the refit trains on; this
+    one cannot learn that support, so own ÷ it says how far the concurrent estimator is from what
+    the behaviour holds for an estimator that, like it, trained on a continuous range of μ.
+    """
     if agent.estimation is None or agent.estimator is None:
         raise ValueError("estimation evaluation needs an ASMP-Go1-* agent with its estimator")
     t0 = time.time()
@@ -71,6 +99,21 @@ def evaluate_agent(
         **(refit_kwargs or {}),
     )
     result["wall_clock_s"] = {"rollouts": t_roll, "refit": time.time() - t1}
+    if continuous_refit:
+        t2 = time.time()
+        fit_on = continuous_rollouts(agent, grid, show_progress) + [r for r in rollouts if r.name == "tiled"]
+        result["refit_continuous"] = refit(
+            rollouts,
+            agent.estimator.history_length,
+            agent.estimator.hidden_sizes,
+            show_progress=show_progress,
+            fit_on=fit_on,
+            **(refit_kwargs or {}),
+        )
+        result["refit_continuous"]["mu_draws"] = (
+            f"U({min(grid.frictions):g}, {max(grid.frictions):g}) per robot, seed {grid.seed + CONTINUOUS_SEED_OFFSET}"
+        )
+        result["wall_clock_s"]["refit_continuous"] = time.time() - t2
     return result
 
 

@@ -75,11 +75,17 @@ def refit(
     lr_schedule: str = "cosine",
     seed: int = 0,
     show_progress: bool = True,
+    fit_on: list[Rollout] | None = None,
 ) -> dict[str, Any]:
     """Fit a fresh estimator on the frozen policy's data; score it on held-out robots.
 
     Robots ``i % 5 == 0`` are held out for the score, ``i % 5 == 1`` pick the epoch whose weights
     are scored (the lowest validation loss), the rest train. Every ``stride``-th valid step is used.
+    ``fit_on``: other rollouts of the same policy to train and validate on (split alike), the score
+    still on ``rollouts``' held-out robots. The grid's constant worlds have 12 μ values, the same for
+    the held-out robots as for the training ones, so a refit on them may learn that support; fitted
+    on rollouts with μ drawn from the continuous range (as the concurrent estimator trains), it
+    cannot.
 
     The schedule is fixed so that two scorings of one agent agree: ``max_epochs`` epochs of Adam
     with the learning rate annealed from ``learning_rate`` to 0 on a cosine, and gradients clipped
@@ -93,10 +99,20 @@ def refit(
         raise ValueError(f"max_epochs must be >= 1, got {max_epochs}")
     if lr_schedule not in ("cosine", "constant"):
         raise ValueError(f"lr_schedule must be 'cosine' or 'constant', got {lr_schedule!r}")
-    n = rollouts[0].obs.shape[1]
-    robots = np.arange(n)
-    split = {"train": robots[robots % 5 >= 2], "val": robots[robots % 5 == 1], "test": robots[robots % 5 == 0]}
-    data = {k: Histories(rollouts, history_length, v, stride) for k, v in split.items()}
+    fit_rollouts = rollouts if fit_on is None else fit_on
+    if not fit_rollouts:
+        raise ValueError("fit_on must hold at least one rollout")
+    fit_robots, robots = np.arange(fit_rollouts[0].obs.shape[1]), np.arange(rollouts[0].obs.shape[1])
+    split = {
+        "train": fit_robots[fit_robots % 5 >= 2],
+        "val": fit_robots[fit_robots % 5 == 1],
+        "test": robots[robots % 5 == 0],
+    }
+    data = {
+        "train": Histories(fit_rollouts, history_length, split["train"], stride),
+        "val": Histories(fit_rollouts, history_length, split["val"], stride),
+        "test": Histories(rollouts, history_length, split["test"], stride),
+    }
     gen = torch.Generator().manual_seed(seed)
     with torch.random.fork_rng():
         torch.manual_seed(seed)
@@ -152,6 +168,7 @@ def refit(
         "hidden_sizes": list(hidden_sizes),
         "history_length": history_length,
         "stride": stride,
+        "fitted_on": [r.name for r in fit_rollouts] if fit_on is not None else "the scored rollouts' other robots",
     }
     for subset, rolls in (
         ("grid", [r for r in rollouts if r.name != "tiled"]),

@@ -85,16 +85,33 @@ def contact_slip(foot_slip: np.ndarray) -> np.ndarray:
     return np.where(n > 0, np.nansum(foot_slip, axis=1) / np.maximum(n, 1), np.nan)
 
 
-def rollout(agent, grid: EvaluationGrid, roughness: float | None, show_progress: bool = True) -> Rollout:
+def rollout(
+    agent,
+    grid: EvaluationGrid,
+    roughness: float | None,
+    show_progress: bool = True,
+    mus: np.ndarray | None = None,
+    seed: int | None = None,
+) -> Rollout:
     """Run the frozen agent on one world: constant ``roughness`` with one μ of the grid per robot
     (``grid.robots`` each), or (None) a tiled world of random μ and roughness per tile.
 
-    ``agent`` needs ``make_env(num_envs, seed, **task_overrides)`` returning the SB3 env stack it
-    acts in, and ``model.predict``.
+    ``mus`` (one per robot, constant worlds only) replaces the grid's μ values and ``seed`` the
+    grid's env seed: the continuous-μ rollouts the second refit is fitted on. ``agent`` needs
+    ``make_env(num_envs, seed, **task_overrides)`` returning the SB3 env stack it acts in, and
+    ``model.predict``.
     """
     from asmp_envs.envs.vector import batched_base, spawn_line
 
-    mus = np.repeat(np.asarray(grid.frictions), grid.robots)
+    if mus is None:
+        mus = np.repeat(np.asarray(grid.frictions), grid.robots)
+    elif roughness is None:
+        raise ValueError("mus sets the μ of constant worlds; a tiled world draws its own")
+    else:
+        mus = np.asarray(mus, dtype=float)
+        bad = mus[~((mus > 0) & (mus <= FRICTION_MAX))]
+        if mus.ndim != 1 or not len(mus) or len(bad):
+            raise ValueError(f"mus must be a non-empty 1-D array of values in (0, {FRICTION_MAX}], got {bad[:5]}")
     n = len(mus) if roughness is not None or grid.tiled_robots is None else grid.tiled_robots
     overrides: dict[str, Any] = {"episode_length_s": grid.seconds, "world_seed": grid.world_seed}
     if grid.command_vx is not None:
@@ -104,7 +121,7 @@ def rollout(agent, grid: EvaluationGrid, roughness: float | None, show_progress:
         overrides.update(tile_rows=rows, tile_cols=cols, tile_size=GRID_TILE_SIZE,
                          tile_roughness=[[roughness] * cols for _ in range(rows)])  # fmt: skip
         overrides["roughness_levels"] = [roughness] if roughness > 0 else None
-    env = agent.make_env(n, grid.seed, **overrides)
+    env = agent.make_env(n, grid.seed if seed is None else seed, **overrides)
     base = batched_base(env)
     est_env = find_estimator_env(env)
     task = base.task
