@@ -9,7 +9,7 @@ import torch
 from asmp_envs.envs.vector import Go1SB3VecEnv
 from asmp_envs.estimation.concurrent import EstimationConfig
 from asmp_envs.estimation.estimator import Estimator
-from asmp_envs.estimation.evaluation import compare, continuous_rollouts, evaluate_agent
+from asmp_envs.estimation.evaluation import compare, continuous_rollouts, evaluate_agent, fit_roughness
 from asmp_envs.estimation.metrics import falls_by_condition, on_policy_metrics, spearman
 from asmp_envs.estimation.refit import Histories
 from asmp_envs.estimation.rollouts import EvaluationGrid, Rollout, contact_slip, foot_slip_speeds, rollout
@@ -82,9 +82,11 @@ def test_continuous_refit_fits_on_drawn_mu_and_scores_the_same_held_out_robots()
     grid_fit, cont = res["refit"], res["refit_continuous"]
     assert cont["grid"]["samples"] == grid_fit["grid"]["samples"]  # the same held-out robots and steps
     assert [x["mu"] for x in cont["grid"]["friction_by_mu"]] == [0.5, 2.0]
-    assert cont["fitted_on"] == ["roughness 0 m", "roughness 0.02 m", "tiled"]
+    assert cont["fitted_on"] == ["roughness 0 m", "roughness 0.01 m", "roughness 0.02 m", "tiled"]
     assert grid_fit["fitted_on"] == "the scored rollouts' other robots"
+    assert fit_roughness(EvaluationGrid()) == [0.0, 0.01, 0.02, 0.03, 0.04]
     rolls = continuous_rollouts(StandingAgent(), GRID, show_progress=False)
+    np.testing.assert_allclose([r.robot_roughness[0] for r in rolls], [0.0, 0.01, 0.02])
     for r in rolls:  # μ drawn per robot from the grid's range, not its two values
         assert r.robot_mu.shape == (10,) and len(np.unique(r.robot_mu)) == 10
         assert 0.5 <= r.robot_mu.min() and r.robot_mu.max() <= 2.0

@@ -55,8 +55,8 @@ def main(argv: list[str] | None = None) -> dict:
     p.add_argument("--refit-max-epochs", type=int, default=30,
                    help="the refit's epochs (its learning rate is cosine-annealed to 0 over them)")  # fmt: skip
     p.add_argument("--continuous-refit", action="store_true",
-                   help="also fit the refit on rollouts with μ drawn from the grid's range per robot (not the "
-                   "grid's 12 values) and score it on the same held-out robots: refit_continuous")  # fmt: skip
+                   help="also a refit fitted on rollouts with μ drawn from the grid's range per robot and the "
+                   "roughness levels in between (not the grid's values), scored on the held-out robots")  # fmt: skip
     p.add_argument("--force", action="store_true", help="recompute runs that already have a result file")
     p.add_argument("--no-summary", action="store_true",
                    help="write each run's JSON only (no summary.json, no figures): for drivers that score one run "

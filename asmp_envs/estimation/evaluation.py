@@ -44,15 +44,22 @@ from asmp_envs.estimation.rollouts import EvaluationGrid, rollout
 CONTINUOUS_SEED_OFFSET = 1  # the continuous-μ rollouts' env seed and μ draws: the grid's seed + this
 
 
+def fit_roughness(grid: EvaluationGrid) -> list[float]:
+    """The grid's roughness values and the midpoints between them (the default grid's 0 / 2 / 4 cm
+    give 0–4 cm in 1 cm steps: the levels the estimator trains on, flat tiles included)."""
+    r = sorted(grid.roughness)
+    return sorted({*r, *(round((a + b) / 2, 6) for a, b in zip(r, r[1:], strict=False))})
+
+
 def continuous_rollouts(agent, grid: EvaluationGrid, show_progress: bool = True) -> list:
-    """One rollout per grid roughness with as many robots as the grid world, each robot's μ drawn
-    from U(min, max) of the grid's frictions (the concurrent estimator's training draws μ from a
-    continuous range too), with another env seed than the grid's."""
+    """Rollouts of constant worlds at ``fit_roughness(grid)``, as many robots as a grid world, each
+    robot's μ drawn from U(min, max) of the grid's frictions (the concurrent estimator trains on a
+    continuous range of μ too), with another env seed than the grid's."""
     seed = grid.seed + CONTINUOUS_SEED_OFFSET
     rng = np.random.default_rng(seed)
     n = len(grid.frictions) * grid.robots
     lo, hi = min(grid.frictions), max(grid.frictions)
-    return [rollout(agent, grid, r, show_progress, mus=rng.uniform(lo, hi, n), seed=seed) for r in grid.roughness]
+    return [rollout(agent, grid, r, show_progress, mus=rng.uniform(lo, hi, n), seed=seed) for r in fit_roughness(grid)]
 
 
 def evaluate_agent(
@@ -66,9 +73,10 @@ def evaluate_agent(
 
     ``continuous_refit`` adds ``refit_continuous``: the same refit fitted on ``continuous_rollouts``
     (and the tiled world) in place of the grid's other robots, scored on the same held-out robots.
-    The grid's held-out robots share their 12 μ values with the robots the refit trains on; this
-    one cannot learn that support, so own ÷ it says how far the concurrent estimator is from what
-    the behaviour holds for an estimator that, like it, trained on a continuous range of μ.
+    The grid's held-out robots share their 12 μ values and 3 roughness values with the robots the
+    refit trains on; this one cannot learn that support, so own ÷ it says how far the concurrent
+    estimator is from what the behaviour holds for an estimator that, like it, trained on a
+    continuous range of μ and the roughness levels in between.
     """
     if agent.estimation is None or agent.estimator is None:
         raise ValueError("estimation evaluation needs an ASMP-Go1-* agent with its estimator")
@@ -110,8 +118,9 @@ def evaluate_agent(
             fit_on=fit_on,
             **(refit_kwargs or {}),
         )
-        result["refit_continuous"]["mu_draws"] = (
-            f"U({min(grid.frictions):g}, {max(grid.frictions):g}) per robot, seed {grid.seed + CONTINUOUS_SEED_OFFSET}"
+        result["refit_continuous"]["fit_worlds"] = (
+            f"mu from U({min(grid.frictions):g}, {max(grid.frictions):g}) per robot, seed "
+            f"{grid.seed + CONTINUOUS_SEED_OFFSET}, on roughness {fit_roughness(grid)} m and the tiled world"
         )
         result["wall_clock_s"]["refit_continuous"] = time.time() - t2
     return result
