@@ -87,14 +87,17 @@ class Stage(NamedTuple):
     scored: bool | None = None  # None: a policy stage and the last stage are scored (see plan)
 
 
-STAGES = tuple(
-    Stage(s["tag"], s["stage"], int(s["steps"]), tuple(s.get("env_kwargs", ())), bool(s.get("deterministic_rollouts")),
-          s.get("estimator_lr_schedule"), tuple(s.get("drop_env_kwargs", ())), s.get("scored"))
-    for s in SCHEDULE["stages"]
-)  # fmt: skip
-for _st in STAGES:
-    if _st.scored is not None and not isinstance(_st.scored, bool):
-        raise ValueError(f"{SCHEDULE_FILE}: stage {_st.tag}: scored is true, false or absent, not {_st.scored!r}")
+def _stage(spec: dict) -> Stage:
+    """One stage of ``paper.yml``'s ``stages``."""
+    scored = spec.get("scored")
+    if scored is not None and not isinstance(scored, bool):
+        raise ValueError(f"{SCHEDULE_FILE}: stage {spec['tag']}: scored is true, false or absent, not {scored!r}")
+    return Stage(spec["tag"], spec["stage"], int(spec["steps"]), tuple(spec.get("env_kwargs", ())),
+                 bool(spec.get("deterministic_rollouts")), spec.get("estimator_lr_schedule"),
+                 tuple(spec.get("drop_env_kwargs", ())), scored)  # fmt: skip
+
+
+STAGES = tuple(_stage(spec) for spec in SCHEDULE["stages"])
 STAGED = tuple(SCHEDULE["staged"])  # No-SE's policy never reads the estimate: not staged
 STAGE_SCORED_SEEDS = tuple(SCHEDULE["stage_scored_seeds"])
 VARIANTS = dict(SCHEDULE["variants"])  # label -> env id
