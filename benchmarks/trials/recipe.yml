@@ -1200,3 +1200,67 @@ trials:
   before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (w −1)
   seed: 2
   walk_checks: 1000000
+# The swing-height term in the curriculum's policy stage against the falls (seed 0, both partners alike):
+# the falls on mu >= 0.5 are trips on the grid's 4 cm world at high mu (seed 0 after the curriculum pair:
+# Active-SE 4, Passive-SE 3, against the goal's 2); the feet_clearance term (-30) took the branches' falls
+# to 2 / 2 / 5 (passive_clear_s*, active_log_clear_s*). The queue's curriculum stage with it, from the
+# queue's anneal runs, then the annealed estimator stage.
+- name: active_curriculum_clear_s0
+  env: ASMP-Go1-Active-v0
+  partner: passive_curriculum_clear_detanneal_s0
+  warm_start: benchmarks/results/asmp/paper/runs/active_anneal_s0/ppo/ASMP-Go1-Active-v0_1
+  steps: 3000000
+  stage: policy
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - terrain_curriculum:True
+  - reward_scales:{'feet_clearance':-30.0}
+  what: active_anneal_s0, then 3M steps of policy stage on the terrain curriculum with the feet_clearance term (−30)
+  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal
+  seed: 0
+  walk_checks: 1000000
+- name: active_curriculum_clear_detanneal_s0
+  env: ASMP-Go1-Active-v0
+  partner: passive_curriculum_clear_detanneal_s0
+  warm_start: benchmarks/results/asmp/recipe/runs/active_curriculum_clear_s0/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  what: active_curriculum_clear_s0, then 1M steps of the deterministic estimator stage, the step size annealed to 0
+  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (feet_clearance)
+  seed: 0
+  walk_checks: 1000000
+- name: passive_curriculum_clear_s0
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_anneal_s0/ppo/ASMP-Go1-Passive-v0_1
+  steps: 3000000
+  stage: policy
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - terrain_curriculum:True
+  - reward_scales:{'feet_clearance':-30.0}
+  what: passive_anneal_s0, then 3M steps of policy stage on the terrain curriculum with the feet_clearance term (−30)
+  before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal
+  seed: 0
+  walk_checks: 1000000
+- name: passive_curriculum_clear_detanneal_s0
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/recipe/runs/passive_curriculum_clear_s0/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_kwargs
+  what: passive_curriculum_clear_s0, then 1M steps of the deterministic estimator stage, the step size annealed to 0
+  before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (feet_clearance)
+  seed: 0
+  walk_checks: 1000000
