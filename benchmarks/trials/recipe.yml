@@ -1264,3 +1264,39 @@ trials:
   before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (feet_clearance)
   seed: 0
   walk_checks: 1000000
+# More estimator steps in the last annealed stage, for the own estimator against its refit (goal 3: within
+# 2x; the queue's curriculum_anneal leaves Active-SE 2.0-2.9x, its partner 1.4-2.5x). A refit fitted on
+# rollouts with mu drawn per robot from U(0.25, 3) (zoo.evaluate_estimation --continuous-refit) scored as
+# well as the grid's refit on seed 0's partner (0.082 against 0.084), so the gap is not the grid's 12 mu
+# values; the refit takes ~9750 Adam steps of 1024 on its frozen data, the 1M-step estimator stage 46
+# rollouts x 32 = ~1500. The queue's curriculum_anneal stage again from its curriculum runs, with 128 steps
+# per rollout (est4x of the branches, where the policy still moved, was tried at 5M steps: 0.81x on-policy).
+- name: active_curriculum_anneal_est4x_s0
+  env: ASMP-Go1-Active-v0
+  partner: passive_curriculum_anneal_est4x_s0
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s0/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  params:
+  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
+  what: the queue's active_curriculum_s0, then its curriculum_anneal stage with 128 estimator steps per rollout (not 32)
+  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  seed: 0
+  walk_checks: 1000000
+- name: passive_curriculum_anneal_est4x_s0
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s0/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_kwargs
+  params:
+  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
+  what: the queue's passive_curriculum_s0, then its curriculum_anneal stage with 128 estimator steps per rollout (not 32)
+  before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  seed: 0
+  walk_checks: 1000000
