@@ -98,26 +98,18 @@ def evaluate_agent(
         },
         "on_policy": on_policy_metrics(rollouts, grid),
     }
+
+    def scored_refit(fit_on=None) -> dict[str, Any]:  # scored on ``rollouts``' held-out robots
+        h, hidden = agent.estimator.history_length, agent.estimator.hidden_sizes
+        return refit(rollouts, h, hidden, show_progress=show_progress, fit_on=fit_on, **(refit_kwargs or {}))
+
     t1 = time.time()
-    result["refit"] = refit(
-        rollouts,
-        agent.estimator.history_length,
-        agent.estimator.hidden_sizes,
-        show_progress=show_progress,
-        **(refit_kwargs or {}),
-    )
+    result["refit"] = scored_refit()
     result["wall_clock_s"] = {"rollouts": t_roll, "refit": time.time() - t1}
     if continuous_refit:
         t2 = time.time()
         fit_on = continuous_rollouts(agent, grid, show_progress) + [r for r in rollouts if r.name == "tiled"]
-        result["refit_continuous"] = refit(
-            rollouts,
-            agent.estimator.history_length,
-            agent.estimator.hidden_sizes,
-            show_progress=show_progress,
-            fit_on=fit_on,
-            **(refit_kwargs or {}),
-        )
+        result["refit_continuous"] = scored_refit(fit_on)
         result["refit_continuous"]["fit_worlds"] = (
             f"mu from U({min(grid.frictions):g}, {max(grid.frictions):g}) per robot, seed "
             f"{grid.seed + CONTINUOUS_SEED_OFFSET}, on roughness {fit_roughness(grid)} m and the tiled world"
