@@ -85,16 +85,20 @@ class Stage(NamedTuple):
     estimator_lr_schedule: str | None = None  # zoo.train --estimator-lr-schedule (None: the config's)
     drop_env_kwargs: tuple[str, ...] = ()  # keys of the carried kwargs this stage and those after it go without
     scored: bool | None = None  # None: a policy stage and the last stage are scored (see plan)
+    params: tuple[str, ...] = ()  # zoo.train -params for this stage only (after the queue's own)
 
 
 def _stage(spec: dict) -> Stage:
     """One stage of ``paper.yml``'s ``stages``."""
+    unknown = set(spec) - set(Stage._fields)
+    if unknown:
+        raise ValueError(f"{SCHEDULE_FILE}: stage {spec.get('tag')}: unknown keys {sorted(unknown)}")
     scored = spec.get("scored")
     if scored is not None and not isinstance(scored, bool):
         raise ValueError(f"{SCHEDULE_FILE}: stage {spec['tag']}: scored is true, false or absent, not {scored!r}")
     return Stage(spec["tag"], spec["stage"], int(spec["steps"]), tuple(spec.get("env_kwargs", ())),
                  bool(spec.get("deterministic_rollouts")), spec.get("estimator_lr_schedule"),
-                 tuple(spec.get("drop_env_kwargs", ())), scored)  # fmt: skip
+                 tuple(spec.get("drop_env_kwargs", ())), scored, tuple(spec.get("params", ())))  # fmt: skip
 
 
 STAGES = tuple(_stage(spec) for spec in SCHEDULE["stages"])
@@ -158,7 +162,7 @@ def plan(
                 continue
             before = f"{branch.before}, +{branch_steps / 1e6:g}M {branch.name}"
             for i, spec in enumerate(Stage(*st) for st in stages):
-                tag, stage, n, stage_kwargs, deterministic, lr_schedule, drop, scored = spec
+                tag, stage, n, stage_kwargs, deterministic, lr_schedule, drop, scored, stage_params = spec
                 # a policy stage ends a fit / fine-tune pair; the last stage is what a variant ends as
                 if scored is None:
                     scored = stage == "policy" or i == len(stages) - 1 or s in scored_seeds
@@ -166,12 +170,13 @@ def plan(
                 carried = tuple(k for k in branch.env_kwargs if k.split(":", 1)[0] not in drop)
                 branch = dataclasses.replace(
                     branch, name=f"{v}_{tag}_s{s}", partner=f"passive_{tag}_s{s}", steps=n,
-                    env_kwargs=(*carried, *stage_kwargs),
+                    env_kwargs=(*carried, *stage_kwargs), params=(*params, *stage_params),
                     warm_start=str(branch.log_folder), stage=stage, deterministic_rollouts=deterministic,
                     estimator_lr_schedule=lr_schedule, before=before,
                     what=f"{branch.name}, then {STAGE_WHAT[stage]}{', acting deterministically' * deterministic}"
                     f"{', its step size decayed to 0' * (lr_schedule == 'linear')}"
-                    f"{''.join(f', {k}' for k in stage_kwargs)}{', without ' + ', '.join(drop) if drop else ''}",
+                    f"{''.join(f', {k}' for k in (*stage_kwargs, *stage_params))}"
+                    f"{', without ' + ', '.join(drop) if drop else ''}",
                     scored=scored,
                 )  # fmt: skip
                 stage_runs.append(branch)

@@ -125,6 +125,21 @@ def test_a_stage_drops_the_carried_kwargs_it_names_and_may_go_unscored():
     assert "without tile_size, command_vx_range" in curriculum.what
 
 
+def test_a_stages_params_go_to_that_stage_only_after_the_queues_own():
+    more_steps = "callback:[{'asmp_envs.estimation.training.EstimatorCallback': {'updates_per_rollout': 128}}]"
+    stages = (
+        ("anneal", "estimator", 256, (), True, "linear", (), None, (more_steps,)),
+        ("staged", "policy", 512),
+    )
+    runs = {t.name: t for t in asmp_paper.plan(seeds=(0,), stages=stages, staged=("active",), params=("n_steps:16",))}
+    anneal, staged = runs["active_anneal_s0"], runs["active_staged_s0"]
+    assert anneal.params == ("n_steps:16", more_steps)  # later -params win in the zoo: the stage's over the queue's
+    assert anneal.command()[-2:] == ["n_steps:16", more_steps] and more_steps in anneal.what
+    assert staged.params == ("n_steps:16",)  # not carried on, unlike env kwargs
+    with pytest.raises(ValueError, match="unknown keys"):
+        asmp_paper._stage({"tag": "x", "stage": "estimator", "steps": 1, "param": ["n_steps:16"]})
+
+
 @pytest.fixture(scope="module")
 def tiny(tmp_path_factory):
     tmp = tmp_path_factory.mktemp("paper")
