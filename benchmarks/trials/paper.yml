@@ -26,6 +26,12 @@
 # active_anneal_policy_s0) the curriculum took Active-SE's falls 8 -> 2, the same 3M steps without it 8 -> 10;
 # its own friction loss went 0.087 -> 0.332, and the annealed stage after it 0.069. Seed 0's two stages of both
 # partners are those recipe trials, linked in runs/ (the same zoo.train commands but for the log folder).
+# The last stage takes 128 estimator Adam steps per rollout, not the config's 32 (a stage's params, for that
+# stage only): recipe trials *_curriculum_anneal_est4x_s{0,1,2} from the queue's curriculum runs took
+# Active-SE's own roughness loss 0.159 -> 0.114 / 0.181 -> 0.149 / 0.203 -> 0.115 (friction 0.069 -> 0.069 /
+# 0.060 -> 0.057 / 0.052 -> 0.049); a 1M-step stage at 32 takes ~1500 steps of 1024 samples where the refit
+# that scores it takes ~9750. Active-SE's and Passive-SE's curriculum_anneal runs of every seed are those
+# trials, linked in runs/ (the same zoo.train commands but for the log folder).
 logs: logs/paper
 out: benchmarks/results/asmp/paper
 agents: trained_agents
@@ -55,8 +61,10 @@ stages:                                         # tag, zoo.train --stage, env st
   # annealed estimator stage once more for the estimator the fine-tuned policy lost (not scored in between)
   - {tag: curriculum, stage: policy, steps: 3000000, scored: false, env_kwargs: ["terrain_curriculum:True"],
      drop_env_kwargs: [command_vx_range, command_vy_range, command_yaw_range, tile_size, tile_rows, tile_cols]}
+  # (128 estimator steps per rollout, not the config's 32: see the comment at the top)
   - {tag: curriculum_anneal, stage: estimator, steps: 1000000, deterministic_rollouts: true,
-     estimator_lr_schedule: linear, env_kwargs: *straight_8m, drop_env_kwargs: [terrain_curriculum]}
+     estimator_lr_schedule: linear, env_kwargs: *straight_8m, drop_env_kwargs: [terrain_curriculum],
+     params: ["callback:[{'asmp_envs.estimation.training.EstimatorCallback': {'updates_per_rollout': 128, 'batch_size': 1024, 'replay_rollouts': 4, 'heldout_every': 8}}]"]}
 staged: [passive, active, active_roughness, active_joint]
 stage_scored_seeds: []     # seeds whose intermediate stage is scored too; walk checks measure it on every seed
 main_loss: {active_roughness: roughness_loss}  # the loss a variant is meant to improve (the median seed's)

@@ -33,7 +33,12 @@
   - - gym_packages
     - - asmp_envs
   - - hyperparams
-    - null
+    - callback:
+      - asmp_envs.estimation.training.EstimatorCallback:
+          batch_size: 1024
+          heldout_every: 8
+          replay_rollouts: 4
+          updates_per_rollout: 128
   - - log_folder
     - logs/paper/active_roughness_curriculum_anneal_s1
   - - log_interval
