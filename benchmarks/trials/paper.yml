@@ -24,8 +24,9 @@
 # training's sampled commands and 2 m tiles again), then the annealed estimator stage once more, for the
 # estimator the fine-tuned policy has lost. On seed 0 (recipe trials active_anneal_curriculum_s0 and
 # active_anneal_policy_s0) the curriculum took Active-SE's falls 8 -> 2, the same 3M steps without it 8 -> 10;
-# its own friction loss went 0.087 -> 0.332, and the annealed stage after it 0.069. Seed 0's two stages of both
-# partners are those recipe trials, linked in runs/ (the same zoo.train commands but for the log folder).
+# its own friction loss went 0.087 -> 0.332, and the annealed stage after it 0.069. Seed 0's curriculum runs of
+# both partners are the first of those recipe trials, linked in runs/ (the same zoo.train commands but for the log
+# folder).
 # The last stage takes 128 estimator Adam steps per rollout, not the config's 32 (a stage's params, for that
 # stage only): recipe trials *_curriculum_anneal_est4x_s{0,1,2} from the queue's curriculum runs took
 # Active-SE's own roughness loss 0.159 -> 0.114 / 0.181 -> 0.149 / 0.203 -> 0.115 (friction 0.069 -> 0.069 /
