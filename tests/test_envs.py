@@ -157,6 +157,22 @@ def test_gait_terms_are_penalties_that_land_in_the_negative_group():
     assert (scaled["feet_swing"] <= 0).all() and (total < pos).all()
 
 
+def test_a_fall_gets_the_fall_penalty_outside_the_combination_and_only_its_own_step():
+    cfg = TaskConfig(command=(0.0, 0.0, 0.0), fall_penalty=-2.0, **SMALL)
+    task = Go1TerrainTask(2, cfg)
+    task.seed([0, 1], [np.random.default_rng(i) for i in range(2)])
+    task.reset()
+    task.qpos[0, 3:7] = [0.0, 1.0, 0.0, 0.0]  # robot 0 upside down: it falls in the next step
+    task.batch.forward()
+    _, reward, terminated, _, info = task.step(np.zeros((2, 12)), autoreset=False)
+    assert terminated.tolist() == [True, False]
+    scaled = {k[len("reward_") :]: v for k, v in info.items() if k.startswith("reward_")}
+    combined = combine_rewards(scaled, "positive_exp", 0.02)
+    np.testing.assert_allclose(reward, combined + [-2.0, 0.0])
+    with pytest.raises(ValueError, match="fall_penalty"):
+        TaskConfig(fall_penalty=1.0)
+
+
 def test_combination_groups_terms_by_the_sign_of_their_value():
     scaled = {"a": np.array([0.02, -0.01]), "b": np.array([-0.004, 0.03])}
     np.testing.assert_allclose(

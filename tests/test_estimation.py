@@ -55,6 +55,7 @@ def test_active_reward_puts_the_estimation_term_inside_the_combination():
         reward_scales = DEFAULT_REWARD_SCALES
         reward_combination = "positive_exp"
         negative_reward_sigma = 0.02
+        fall_penalty = -2.0
 
     cfg = EstimationConfig("active", ("friction",), history_length=2)
     ce = ConcurrentEstimation(1, cfg, Estimator(2))
@@ -65,13 +66,17 @@ def test_active_reward_puts_the_estimation_term_inside_the_combination():
     info["reward_torques"] = np.array([-0.001])
     info.update(
         terrain_friction=np.array([2.0]), terrain_roughness=np.zeros(1),
-        base_lin_vel=np.zeros((1, 3)), displacement=np.zeros((1, 2)),
+        base_lin_vel=np.zeros((1, 3)), displacement=np.zeros((1, 2)), fell=np.array([False]),
     )  # fmt: skip
     target, total, extra = ce.score(info, Cfg, dt=0.02)
     r_est = -0.3 * 1.0**2 * 0.02
     np.testing.assert_allclose(extra["reward_estimation"], [r_est])
     np.testing.assert_allclose(total, [0.02 * np.exp((-0.001 + r_est) / 0.02)])
     assert target[0, 0] == 2.0
+    # a fall's step gets the fall penalty added after the combination, not inside the exp
+    info["fell"] = np.array([True])
+    _, total_fell, _ = ce.score(info, Cfg, dt=0.02)
+    np.testing.assert_allclose(total_fell, total - 2.0)
 
 
 @pytest.mark.parametrize("env_id", list(ASMP_VARIANTS))

@@ -117,6 +117,9 @@ class Go1Env(gym.Env):
     * ``"sum"``: r = Σ_k w_k r_k dt (pays a robot that does badly to fall early).
     * ``"clip"``: r = max(Σ_k w_k r_k dt, 0) (legged_gym).
 
+    A fall's step then gets ``fall_penalty`` (0 by default) added, outside the combination, as
+    legged_gym and walk-these-ways add their termination term after clipping.
+
     ## Starting State
 
     The robot spawns at a uniformly random point at least ``spawn_margin`` (3 m) from the
@@ -181,6 +184,7 @@ class Go1Env(gym.Env):
     | reward_scales | table above | weights by term name |
     | reward_combination | "positive_exp" | "positive_exp", "sum", "clip" |
     | negative_reward_sigma | 0.02 | |
+    | fall_penalty | 0 | added to the reward of a fall, after the combination (legged_gym's termination term) |
     | tracking_sigma_lin, tracking_sigma_ang | 0.25, 0.25 | |
     | foot_force_sigma, foot_vel_sigma | 100, 10 | |
     | soft_joint_limit | 0.9 | fraction of the joint range |

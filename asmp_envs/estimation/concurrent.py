@@ -28,7 +28,7 @@ from typing import Any
 import numpy as np
 
 from asmp_envs.estimation.estimator import ESTIMATE_NAMES, OUTPUT_NAMES, TARGET_SCALES, Estimator
-from asmp_envs.tasks.locomotion import OBS_DIM, combine_rewards
+from asmp_envs.tasks.locomotion import OBS_DIM, total_reward
 
 VARIANTS = ("nose", "passive", "active", "oracle")
 TARGETABLE = ("friction", "roughness")
@@ -271,5 +271,5 @@ class ConcurrentEstimation:
         extra["reward_estimation"] = r_est
         scaled = {k[len("reward_") :]: v for k, v in info.items() if k.startswith("reward_")}
         scaled["estimation"] = r_est
-        total = combine_rewards(scaled, task_cfg.reward_combination, task_cfg.negative_reward_sigma)
+        total = total_reward(scaled, info["fell"], task_cfg)
         return target, total, extra

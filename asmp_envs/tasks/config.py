@@ -88,6 +88,11 @@ class TaskConfig:
     reward_scales: dict[str, float] = field(default_factory=lambda: dict(DEFAULT_REWARD_SCALES))
     reward_combination: str = "positive_exp"
     negative_reward_sigma: float = 0.02
+    # Added to the reward of the step a robot falls, after the combination: legged_gym's and
+    # walk-these-ways' "termination" term, which both add after their positive-only clipping / exp
+    # (legged_robot.py compute_reward, "add termination reward after clipping"; scale 0 by default there).
+    # Under "positive_exp" a fall otherwise costs only the reward the robot would have earned after it.
+    fall_penalty: float = 0.0
     tracking_sigma_lin: float = 0.25
     tracking_sigma_ang: float = 0.25
     foot_force_sigma: float = 100.0
@@ -168,6 +173,8 @@ class TaskConfig:
         if unknown:
             raise ValueError(f"unknown reward terms {sorted(unknown)}; known: {', '.join(DEFAULT_REWARD_SCALES)}")
         self.reward_scales = {**DEFAULT_REWARD_SCALES, **self.reward_scales}
+        if not (math.isfinite(self.fall_penalty) and self.fall_penalty <= 0):
+            raise ValueError(f"fall_penalty is added to the reward of a fall: it must be finite and <= 0, got {self.fall_penalty}")
         if self.reward_combination not in REWARD_COMBINATIONS:
             raise ValueError(
                 f"reward_combination must be one of {REWARD_COMBINATIONS}, got {self.reward_combination!r}"

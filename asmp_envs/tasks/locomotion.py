@@ -105,6 +105,13 @@ def combine_rewards(scaled: dict[str, np.ndarray], combination: str, sigma: floa
     return pos * np.exp(neg / sigma)
 
 
+def total_reward(scaled: dict[str, np.ndarray], fell: np.ndarray, cfg) -> np.ndarray:
+    """The step's reward: the scaled terms combined (``cfg.reward_combination``), then
+    ``cfg.fall_penalty`` for every robot that fell in the step (outside the combination)."""
+    total = combine_rewards(scaled, cfg.reward_combination, cfg.negative_reward_sigma)
+    return total + cfg.fall_penalty * fell if cfg.fall_penalty else total
+
+
 def column_levels(cols: int, num_levels: int) -> np.ndarray:
     """The curriculum level of every tile column: equal bands, west (flat) to east (roughest)."""
     return np.arange(cols) * num_levels // cols
@@ -458,13 +465,13 @@ class Go1TerrainTask:
         k = self._kinematics()
         terms = self._reward_terms(k)
         scaled = {name: cfg.reward_scales[name] * value * self.dt for name, value in terms.items()}
-        reward = self.combine_rewards(scaled)
 
         fell = (k["gravity"][:, 2] > -math.cos(cfg.fall_tilt)) | (self.sensordata[:, self._trunk_contact] > 0)
         ex, ey = self.world.extent
         xy = self.qpos[:, 0:2]
         out = (np.abs(xy[:, 0]) > ex - cfg.edge_margin) | (np.abs(xy[:, 1]) > ey - cfg.edge_margin)
         terminated = fell & ~diverged
+        reward = total_reward(scaled, terminated, cfg)
         truncated = ((self.step_count >= self.max_episode_steps) | out | diverged) & ~terminated
         reward[diverged] = 0.0
 

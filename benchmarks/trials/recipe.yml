@@ -1358,3 +1358,45 @@ trials:
   before: +10M passive_base_s2, +5M passive_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   seed: 2
   walk_checks: 1000000
+# A fall penalty against the falls (goal 2; seed 2, where the 4 cm count of the queue's last runs is
+# Active-SE 15 of 1056 against its partner's 8): with the policy reading the true parameters in place of
+# its estimate, Active-SE still fell 16 and its partner 6 (benchmarks/falls_true_estimate.py,
+# ../paper/falls_true_estimate/), so its gait trips, not its estimate. Under the positive-only
+# combination a fall costs only the reward the robot would have earned after it, and the estimation term
+# scales that reward down; legged_gym and walk-these-ways add a termination term after their clipping. The
+# queue's curriculum stage again from its last runs with fall_penalty -3 (about twice a standing robot's
+# discounted reward), both partners alike.
+- name: active_curriculum_fallpen_s2
+  env: ASMP-Go1-Active-v0
+  partner: passive_curriculum_fallpen_s2
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_anneal_s2/ppo/ASMP-Go1-Active-v0_1
+  steps: 3000000
+  stage: policy
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - terrain_curriculum:True
+  - fall_penalty:-3.0
+  what: the queue's active_curriculum_anneal_s2, then 3M steps of the policy stage on the terrain curriculum with fall_penalty −3
+  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +1M curriculum_anneal
+  seed: 2
+  walk_checks: 1000000
+- name: passive_curriculum_fallpen_s2
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_anneal_s2/ppo/ASMP-Go1-Passive-v0_1
+  steps: 3000000
+  stage: policy
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - terrain_curriculum:True
+  - fall_penalty:-3.0
+  what: the queue's passive_curriculum_anneal_s2, then 3M steps of the policy stage on the terrain curriculum with fall_penalty −3
+  before: +10M passive_base_s2, +5M passive_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +1M curriculum_anneal
+  seed: 2
+  walk_checks: 1000000
