@@ -1400,3 +1400,118 @@ trials:
   before: +10M passive_base_s2, +5M passive_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +1M curriculum_anneal
   seed: 2
   walk_checks: 1000000
+# The estimation weight −1 in the curriculum's policy stage, on every seed, against the falls (goal 2).
+# Counted on the 4 cm world with 1056 robots (recipe/falls_4cm/), seed 2's trial above fell 4 where the
+# queue's Active-SE (weight −3) fell 15 and its partner 8; 3M steps more at −3 (active_curriculum_long_s2)
+# fell 32, the swing-height term at seed 0 13 against its partner's 7. The partner is the queue's
+# Passive-SE (its curriculum stage has no estimation reward, so the pair is staged alike); the last stage
+# is the queue's curriculum_anneal (128 estimator steps per rollout).
+- name: active_curriculum_w1_s0
+  env: ASMP-Go1-Active-v0
+  partner: paper/passive_curriculum_anneal_s0
+  warm_start: benchmarks/results/asmp/paper/runs/active_anneal_s0/ppo/ASMP-Go1-Active-v0_1
+  steps: 3000000
+  stage: policy
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-1.0
+  - friction_redraw_s:2.0
+  - terrain_curriculum:True
+  what: the paper queue's active_anneal_s0, then 3M steps of the policy stage on the terrain curriculum, estimation weight −1 (not −3)
+  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal
+  seed: 0
+  walk_checks: 1000000
+- name: active_curriculum_w1_s1
+  env: ASMP-Go1-Active-v0
+  partner: paper/passive_curriculum_anneal_s1
+  warm_start: benchmarks/results/asmp/paper/runs/active_anneal_s1/ppo/ASMP-Go1-Active-v0_1
+  steps: 3000000
+  stage: policy
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-1.0
+  - friction_redraw_s:2.0
+  - terrain_curriculum:True
+  what: the paper queue's active_anneal_s1, then 3M steps of the policy stage on the terrain curriculum, estimation weight −1 (not −3)
+  before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal
+  seed: 1
+  walk_checks: 1000000
+- name: active_curriculum_w1_anneal_s0
+  env: ASMP-Go1-Active-v0
+  partner: paper/passive_curriculum_anneal_s0
+  warm_start: benchmarks/results/asmp/recipe/runs/active_curriculum_w1_s0/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-1.0
+  - friction_redraw_s:2.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  params:
+  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
+  what: active_curriculum_w1_s0, then the queue's curriculum_anneal stage (128 estimator steps per rollout)
+  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (w −1)
+  seed: 0
+  walk_checks: 1000000
+- name: active_curriculum_w1_anneal_s1
+  env: ASMP-Go1-Active-v0
+  partner: paper/passive_curriculum_anneal_s1
+  warm_start: benchmarks/results/asmp/recipe/runs/active_curriculum_w1_s1/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-1.0
+  - friction_redraw_s:2.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  params:
+  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
+  what: active_curriculum_w1_s1, then the queue's curriculum_anneal stage (128 estimator steps per rollout)
+  before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (w −1)
+  seed: 1
+  walk_checks: 1000000
+- name: active_curriculum_w1_anneal_s2
+  env: ASMP-Go1-Active-v0
+  partner: paper/passive_curriculum_anneal_s2
+  warm_start: benchmarks/results/asmp/recipe/runs/active_curriculum_w1_s2/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-1.0
+  - friction_redraw_s:2.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  params:
+  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
+  what: active_curriculum_w1_s2, then the queue's curriculum_anneal stage (128 estimator steps per rollout)
+  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (w −1)
+  seed: 2
+  walk_checks: 1000000
