@@ -1568,78 +1568,45 @@ trials:
   before: +10M passive_base_s2, +5M passive_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +1M curriculum_anneal, +3M curriculum (fall_penalty −3)
   seed: 2
   walk_checks: 1000000
-# The reward's log form in the curriculum stage against the falls (goal 2): Active-SE's trips on the 4 cm
-# world are mostly at mu >= 2, where the squared form pays most for an error (it weighs absolute error,
-# and the high mu a walking foot can hardly tell apart carry the largest), so the policy is pushed to
-# probe hardest where probing cannot slip the foot; the log form (weight -6, the recipe's log trials)
-# weighs relative errors alike across mu. The queue's curriculum stage from its anneal runs with it, then
-# its curriculum_anneal stage; the partner is the queue's Passive-SE (no estimation reward to change).
-- name: active_curriculum_log_s2
+# The fall-penalty pair on seed 0 (seed 2's Active-SE fell 4 of 1056 after both stages, its partner 11).
+- name: active_curriculum_fallpen_s0
   env: ASMP-Go1-Active-v0
-  partner: paper/passive_curriculum_anneal_s2
-  warm_start: benchmarks/results/asmp/paper/runs/active_anneal_s2/ppo/ASMP-Go1-Active-v0_1
+  partner: passive_curriculum_fallpen_s0
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_anneal_s0/ppo/ASMP-Go1-Active-v0_1
   steps: 3000000
   stage: policy
   scored: false
   env_kwargs:
   - privileged_critic:True
   - friction_source:'robot'
-  - reward_scale:-6.0
+  - reward_scale:-3.0
   - friction_redraw_s:2.0
   - terrain_curriculum:True
-  - reward_form:'log'
-  what: the paper queue's active_anneal_s2, then 3M steps of the policy stage on the terrain curriculum with the reward's log form, weight −6
-  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal
-  seed: 2
-  walk_checks: 1000000
-- name: active_curriculum_log_anneal_s2
-  env: ASMP-Go1-Active-v0
-  partner: paper/passive_curriculum_anneal_s2
-  warm_start: benchmarks/results/asmp/recipe/runs/active_curriculum_log_s2/ppo/ASMP-Go1-Active-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-6.0
-  - friction_redraw_s:2.0
-  - reward_form:'log'
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  params:
-  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
-  what: active_curriculum_log_s2, then the queue's curriculum_anneal stage (128 estimator steps per rollout)
-  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (log form, w −6)
-  seed: 2
-  walk_checks: 1000000
-- name: active_curriculum_log_s0
-  env: ASMP-Go1-Active-v0
-  partner: paper/passive_curriculum_anneal_s0
-  warm_start: benchmarks/results/asmp/paper/runs/active_anneal_s0/ppo/ASMP-Go1-Active-v0_1
-  steps: 3000000
-  stage: policy
-  scored: false
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-6.0
-  - friction_redraw_s:2.0
-  - terrain_curriculum:True
-  - reward_form:'log'
-  what: the paper queue's active_anneal_s0, then 3M steps of the policy stage on the terrain curriculum with the reward's log form, weight −6
-  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal
+  - fall_penalty:-3.0
+  what: the queue's active_curriculum_anneal_s0, then 3M steps of the policy stage on the terrain curriculum with fall_penalty −3
+  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +1M curriculum_anneal
   seed: 0
   walk_checks: 1000000
-- name: active_curriculum_log_anneal_s0
+- name: passive_curriculum_fallpen_s0
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_anneal_s0/ppo/ASMP-Go1-Passive-v0_1
+  steps: 3000000
+  stage: policy
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - terrain_curriculum:True
+  - fall_penalty:-3.0
+  what: the queue's passive_curriculum_anneal_s0, then 3M steps of the policy stage on the terrain curriculum with fall_penalty −3
+  before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +1M curriculum_anneal
+  seed: 0
+  walk_checks: 1000000
+- name: active_curriculum_fallpen_anneal_s0
   env: ASMP-Go1-Active-v0
-  partner: paper/passive_curriculum_anneal_s0
-  warm_start: benchmarks/results/asmp/recipe/runs/active_curriculum_log_s0/ppo/ASMP-Go1-Active-v0_1
+  partner: passive_curriculum_fallpen_anneal_s0
+  warm_start: benchmarks/results/asmp/recipe/runs/active_curriculum_fallpen_s0/ppo/ASMP-Go1-Active-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
@@ -1647,9 +1614,9 @@ trials:
   env_kwargs:
   - privileged_critic:True
   - friction_source:'robot'
-  - reward_scale:-6.0
+  - reward_scale:-3.0
   - friction_redraw_s:2.0
-  - reward_form:'log'
+  - fall_penalty:-3.0
   - command_vx_range:[1.0,1.0]
   - command_vy_range:[0.0,0.0]
   - command_yaw_range:[0.0,0.0]
@@ -1658,7 +1625,31 @@ trials:
   - tile_cols:4
   params:
   - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
-  what: active_curriculum_log_s0, then the queue's curriculum_anneal stage (128 estimator steps per rollout)
-  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (log form, w −6)
+  what: active_curriculum_fallpen_s0, then the queue's curriculum_anneal stage (128 estimator steps per rollout)
+  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +1M curriculum_anneal, +3M curriculum (fall_penalty −3)
+  seed: 0
+  walk_checks: 1000000
+- name: passive_curriculum_fallpen_anneal_s0
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/recipe/runs/passive_curriculum_fallpen_s0/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - fall_penalty:-3.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  params:
+  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
+  what: passive_curriculum_fallpen_s0, then the queue's curriculum_anneal stage (128 estimator steps per rollout)
+  before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +1M curriculum_anneal, +3M curriculum (fall_penalty −3)
   seed: 0
   walk_checks: 1000000
