@@ -1653,3 +1653,52 @@ trials:
   before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +1M curriculum_anneal, +3M curriculum (fall_penalty −3)
   seed: 0
   walk_checks: 1000000
+# The fall penalty for Active-SE alone, on seed 1 (its partner the queue's Passive-SE, as the weight −1
+# trials have it). On seeds 0 and 2 the penalty cut Active-SE's 4 cm falls (12 -> 6, 15 -> 4 of 1056) and
+# raised its penalised partner's (5 -> 26, 8 -> 11) while slowing it. The penalty answers a cost of the
+# estimation reward: under the positive-only combination the estimation term scales every step's reward
+# down, so a fall (the loss of the reward after it) costs Active-SE less than it costs Passive-SE.
+- name: active_curriculum_fallpen_s1
+  env: ASMP-Go1-Active-v0
+  partner: paper/passive_curriculum_anneal_s1
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_anneal_s1/ppo/ASMP-Go1-Active-v0_1
+  steps: 3000000
+  stage: policy
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - terrain_curriculum:True
+  - fall_penalty:-3.0
+  what: the queue's active_curriculum_anneal_s1, then 3M steps of the policy stage on the terrain curriculum with fall_penalty −3
+  before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +1M curriculum_anneal
+  seed: 1
+  walk_checks: 1000000
+- name: active_curriculum_fallpen_anneal_s1
+  env: ASMP-Go1-Active-v0
+  partner: paper/passive_curriculum_anneal_s1
+  warm_start: benchmarks/results/asmp/recipe/runs/active_curriculum_fallpen_s1/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - fall_penalty:-3.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  params:
+  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
+  what: active_curriculum_fallpen_s1, then the queue's curriculum_anneal stage (128 estimator steps per rollout)
+  before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +1M curriculum_anneal, +3M curriculum (fall_penalty −3)
+  seed: 1
+  walk_checks: 1000000
