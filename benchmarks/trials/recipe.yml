@@ -1702,3 +1702,54 @@ trials:
   before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +1M curriculum_anneal, +3M curriculum (fall_penalty −3)
   seed: 1
   walk_checks: 1000000
+# Goal 3's friction gap: Active-SE's own friction loss is 2.3-3.1x its refit's after the queue's last stage,
+# about 70 % of it the mu redraws every 2 s that the stage trains on (../paper/README.md, "What the own
+# estimator's gap to its refit is made of"). The redraws change mu under all four feet at once, in mid-tile;
+# the not-tried alternative there: mu changing at tile borders only, as on a labeller's path. The queue's
+# last stage again from its curriculum runs, both partners, with mu per tile and robot (friction_source
+# 'uniform', no redraws) on 4 m tiles (a border every 4 s at 1 m/s), the world the same 32 m.
+- name: active_curriculum_anneal_tiles4_s0
+  env: ASMP-Go1-Active-v0
+  partner: passive_curriculum_anneal_tiles4_s0
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s0/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: &tiles4_active_kwargs
+  - privileged_critic:True
+  - friction_source:'uniform'
+  - reward_scale:-3.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:4.0
+  - tile_rows:8
+  - tile_cols:8
+  params: &est128
+  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
+  what: the queue's active_curriculum_s0, then its curriculum_anneal stage (128 estimator steps) with mu per 4 m tile, no redraws
+  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  seed: 0
+  walk_checks: 1000000
+- name: passive_curriculum_anneal_tiles4_s0
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s0/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'uniform'
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:4.0
+  - tile_rows:8
+  - tile_cols:8
+  params: *est128
+  what: the queue's passive_curriculum_s0, then its curriculum_anneal stage (128 estimator steps) with mu per 4 m tile, no redraws
+  before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  seed: 0
+  walk_checks: 1000000
