@@ -1753,3 +1753,53 @@ trials:
   before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   seed: 0
   walk_checks: 1000000
+# A longer redraw period in the last annealed stage (goal 3 against re-sensing): the 128-step stage of the
+# queue (*_curriculum_anneal_est4x_s0) redraws mu every 2 s, which a refit in that world shows costs most of
+# the own estimator's gap to the grid refit; mu per 4 m tile without redraws narrowed the gap (2.37x ->
+# 2.05x) and widened the re-sensing error (0.259 -> 0.299). The same stage with mu redrawn every 4 s.
+- name: active_curriculum_anneal_redraw4_s0
+  env: ASMP-Go1-Active-v0
+  partner: passive_curriculum_anneal_redraw4_s0
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s0/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:4.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  params: *est128
+  what: the queue's active_curriculum_s0, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 4 s (not 2 s)
+  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  seed: 0
+  walk_checks: 1000000
+- name: passive_curriculum_anneal_redraw4_s0
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s0/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:4.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  params: *est128
+  what: the queue's passive_curriculum_s0, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 4 s (not 2 s)
+  before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  seed: 0
+  walk_checks: 1000000
