@@ -248,6 +248,32 @@ def test_friction_redrawn_within_an_episode_reaches_the_simulation_at_its_interv
         Go1VectorEnv(num_envs=1, tile_rows=6, tile_cols=6, friction_source="type", friction_redraw_s=1.0)
 
 
+def test_friction_redraw_intervals_drawn_from_a_range_per_robot():
+    from asmp_envs.envs.vector import Go1VectorEnv
+
+    env = Go1VectorEnv(num_envs=6, tile_rows=6, tile_cols=6, friction_source="robot", friction_redraw_s=(0.1, 0.4))
+    env.reset(seed=0)
+    task = env.task
+    lo, hi = int(round(0.1 / task.dt)), int(round(0.4 / task.dt))
+    first = task.friction_timer.copy()
+    assert np.all((lo <= first) & (first <= hi)) and len(set(first.tolist())) > 1  # per robot, in the range
+    before = task.tile_friction[:, 0].copy()
+    for t in range(1, int(first.max()) + 1):
+        env.step(np.zeros((6, 12)))
+        changed = task.tile_friction[:, 0] != before
+        np.testing.assert_array_equal(changed, first <= t)  # each robot at its own interval
+    assert np.all((1 <= task.friction_timer) & (task.friction_timer <= hi))  # the next ones drawn again
+    fixed = Go1VectorEnv(num_envs=6, tile_rows=6, tile_cols=6, friction_source="robot", friction_redraw_s=0.1)
+    fixed.reset(seed=0)  # a fixed interval draws nothing: the robots' μ are those of no redraw
+    plain = Go1VectorEnv(num_envs=6, tile_rows=6, tile_cols=6, friction_source="robot")
+    plain.reset(seed=0)
+    np.testing.assert_array_equal(fixed.task.tile_friction, plain.task.tile_friction)
+    np.testing.assert_array_equal(fixed.task.spawn_xy, plain.task.spawn_xy)
+    for bad in ((0.0, 1.0), (2.0, 1.0), (1.0, float("inf")), -1.0):
+        with pytest.raises(ValueError, match="friction_redraw_s"):
+            Go1VectorEnv(num_envs=1, tile_rows=6, tile_cols=6, friction_source="robot", friction_redraw_s=bad)
+
+
 def test_terrain_curriculum_bands_the_world_and_moves_robots_as_legged_gym_does():
     from asmp_envs.envs.vector import Go1VectorEnv
 

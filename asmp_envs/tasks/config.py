@@ -60,8 +60,9 @@ class TaskConfig:
     # per episode (walk-these-ways' per-robot randomisation); "type": the tile type's μ
     friction_source: str = "uniform"
     # seconds between redraws of a robot's μ within its episode (by friction_source's rule; None: once per
-    # episode), so that the estimate must follow μ when it changes under the robot, as on a path over tiles
-    friction_redraw_s: float | None = None
+    # episode), so that the estimate must follow μ when it changes under the robot, as on a path over tiles;
+    # a (low, high) pair draws each interval from U(low, high) with the robot's generator
+    friction_redraw_s: float | tuple[float, float] | None = None
     roughness_levels: tuple[float, ...] | None = None  # None: flat world
     # legged_gym's terrain curriculum (_update_terrain_curriculum), off by default: the world's tile
     # columns are bands of rising roughness (flat, then each level, west to east), a robot starts each
@@ -129,9 +130,13 @@ class TaskConfig:
         if self.friction_source not in FRICTION_SOURCES:
             raise ValueError(f"friction_source must be one of {FRICTION_SOURCES}, got {self.friction_source!r}")
         if self.friction_redraw_s is not None:
-            self.friction_redraw_s = float(self.friction_redraw_s)
-            if not self.friction_redraw_s > 0:
-                raise ValueError(f"friction_redraw_s must be > 0 s (or None), got {self.friction_redraw_s}")
+            if isinstance(self.friction_redraw_s, (list, tuple)):
+                self.friction_redraw_s = _pair("friction_redraw_s", self.friction_redraw_s)
+                shortest, longest = self.friction_redraw_s
+            else:
+                self.friction_redraw_s = shortest = longest = float(self.friction_redraw_s)
+            if not (shortest > 0 and math.isfinite(longest)):
+                raise ValueError(f"friction_redraw_s must be > 0 s and finite (or None), got {self.friction_redraw_s}")
             if self.friction_source == "type":
                 raise ValueError("friction_redraw_s redraws a random μ: it needs friction_source 'uniform' or 'robot'")
         if self.roughness_levels is not None:

@@ -148,7 +148,7 @@ class Go1TerrainTask:
         self.scene: Scene = build_scene(self.world, extra_bodies=payload)
         self.model = self.scene.model
         self.dt = PHYSICS_DT * cfg.substeps
-        self._redraw_steps = max(int(round(cfg.friction_redraw_s / self.dt)), 1) if cfg.friction_redraw_s else 0
+        self._redraws = cfg.friction_redraw_s is not None
         self.max_episode_steps = int(round(cfg.episode_length_s / self.dt))
         self.batch = mujoco.batch.Batch(self.model, nsim=n, nthread=cfg.nthread)
         b = self.batch
@@ -273,7 +273,8 @@ class Go1TerrainTask:
         for i in (int(k) for k in ids):  # each robot draws from its own generator, always in this order
             rng = self.rngs[i]
             self.tile_friction[i] = self._sample_friction(rng, friction_override)
-            self.friction_timer[i] = self._redraw_steps if friction_override is None else -1
+            interval = self._redraw_interval(rng)
+            self.friction_timer[i] = interval if friction_override is None else -1
             xy, yaw = self._sample_spawn(i, rng, options)
             self.spawn_xy[i] = xy
             q = self._sample_body(i, rng)
@@ -294,13 +295,24 @@ class Go1TerrainTask:
             return np.full(w.num_tiles, rng.uniform(*cfg.friction_range))
         return rng.uniform(*cfg.friction_range, size=w.num_tiles)
 
+    def _redraw_interval(self, rng: np.random.Generator) -> int:
+        """Steps to a robot's next redraw of μ (``friction_redraw_s``; 0: never). Only a (low, high)
+        pair draws from ``rng``, so that a fixed interval leaves the robot's other draws as they were."""
+        period = self.cfg.friction_redraw_s
+        if period is None:
+            return 0
+        if isinstance(period, tuple):
+            period = rng.uniform(*period)
+        return max(int(round(period / self.dt)), 1)
+
     def _redraw_friction(self, ids: np.ndarray) -> None:
         """A new μ for robots ``ids`` (``friction_redraw_s``), from their own generators."""
         if len(ids) == 0:
             return
         for i in ids:
-            self.tile_friction[i] = self._sample_friction(self.rngs[int(i)], None)
-            self.friction_timer[i] = self._redraw_steps
+            rng = self.rngs[int(i)]
+            self.tile_friction[i] = self._sample_friction(rng, None)
+            self.friction_timer[i] = self._redraw_interval(rng)
         self.geom_friction[ids[:, None], self.scene.tile_geom_ids[None, :], 0] = self.tile_friction[ids]
 
     def _sample_spawn(self, i: int, rng: np.random.Generator, options: dict) -> tuple[np.ndarray, float]:
@@ -478,7 +490,7 @@ class Go1TerrainTask:
         self.command_timer -= 1
         for i in np.flatnonzero(self.command_timer <= 0):
             self._resample_command(int(i))
-        if self._redraw_steps > 0:  # μ redrawn within the episode: it applies from the next step
+        if self._redraws:  # μ redrawn within the episode: it applies from the next step
             self.friction_timer -= 1
             self._redraw_friction(np.flatnonzero(self.friction_timer == 0))
         obs = self._observe(None, k)
