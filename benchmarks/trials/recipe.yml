@@ -1947,6 +1947,7 @@ trials:
 # mean of three seeds; the queue's last stage gives 0.99x / 1.82x / 0.98x, its refits 0.75-1.03x: the
 # behaviour carries no more roughness than Passive-SE's). The queue's curriculum stage at estimation weight
 # -10 (not -3) from its active_roughness_anneal runs, then its curriculum_anneal stage (128 estimator steps).
+# Seed 0 only: its own roughness loss rose 0.088 -> 0.110 (1.23x the partner), so seeds 1 and 2 were not run.
 - name: active_roughness_curriculum_w10_s0
   env: ASMP-Go1-ActiveRoughness-v0
   partner: paper/passive_curriculum_anneal_s0
@@ -1987,86 +1988,4 @@ trials:
   what: active_roughness_curriculum_w10_s0, then the queue's curriculum_anneal stage (128 estimator steps per rollout)
   before: +10M passive_base_s0, +5M active_roughness_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (weight −10)
   seed: 0
-  walk_checks: 1000000
-- name: active_roughness_curriculum_w10_s1
-  env: ASMP-Go1-ActiveRoughness-v0
-  partner: paper/passive_curriculum_anneal_s1
-  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_anneal_s1/ppo/ASMP-Go1-ActiveRoughness-v0_1
-  steps: 3000000
-  stage: policy
-  scored: false
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-10.0
-  - friction_redraw_s:2.0
-  - terrain_curriculum:True
-  what: the paper queue's active_roughness_anneal_s1, then 3M steps of the policy stage on the terrain curriculum, estimation weight −10 (not −3)
-  before: +10M passive_base_s1, +5M active_roughness_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal
-  seed: 1
-  walk_checks: 1000000
-- name: active_roughness_curriculum_w10_anneal_s1
-  env: ASMP-Go1-ActiveRoughness-v0
-  partner: paper/passive_curriculum_anneal_s1
-  warm_start: benchmarks/results/asmp/recipe/runs/active_roughness_curriculum_w10_s1/ppo/ASMP-Go1-ActiveRoughness-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-10.0
-  - friction_redraw_s:2.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  params: *est128
-  what: active_roughness_curriculum_w10_s1, then the queue's curriculum_anneal stage (128 estimator steps per rollout)
-  before: +10M passive_base_s1, +5M active_roughness_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (weight −10)
-  seed: 1
-  walk_checks: 1000000
-- name: active_roughness_curriculum_w10_s2
-  env: ASMP-Go1-ActiveRoughness-v0
-  partner: paper/passive_curriculum_anneal_s2
-  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_anneal_s2/ppo/ASMP-Go1-ActiveRoughness-v0_1
-  steps: 3000000
-  stage: policy
-  scored: false
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-10.0
-  - friction_redraw_s:2.0
-  - terrain_curriculum:True
-  what: the paper queue's active_roughness_anneal_s2, then 3M steps of the policy stage on the terrain curriculum, estimation weight −10 (not −3)
-  before: +10M passive_base_s2, +5M active_roughness_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal
-  seed: 2
-  walk_checks: 1000000
-- name: active_roughness_curriculum_w10_anneal_s2
-  env: ASMP-Go1-ActiveRoughness-v0
-  partner: paper/passive_curriculum_anneal_s2
-  warm_start: benchmarks/results/asmp/recipe/runs/active_roughness_curriculum_w10_s2/ppo/ASMP-Go1-ActiveRoughness-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-10.0
-  - friction_redraw_s:2.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  params: *est128
-  what: active_roughness_curriculum_w10_s2, then the queue's curriculum_anneal stage (128 estimator steps per rollout)
-  before: +10M passive_base_s2, +5M active_roughness_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (weight −10)
-  seed: 2
   walk_checks: 1000000
