@@ -1897,6 +1897,7 @@ trials:
   walk_checks: 1000000
 # Redraw intervals drawn per robot from U(2, 8) s in the last annealed stage: the 2 s redraws serve
 # re-sensing, longer ones the grid (4 s: own / refit 1.57x, re-sensing 0.283 on seed 0; 2 s: 2.37x, 0.259).
+# Seed 0 only: it scored as the 4 s stage did (own / refit 1.55x, re-sensing 0.281), so seeds 1 and 2 were not run.
 - name: active_curriculum_anneal_redrawmix_s0
   env: ASMP-Go1-Active-v0
   partner: passive_curriculum_anneal_redrawmix_s0
