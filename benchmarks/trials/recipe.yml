@@ -2037,6 +2037,52 @@ trials:
   before: +10M passive_base_s1, +5M passive_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   seed: 1
   walk_checks: 1000000
+- name: active_curriculum_anneal_redraw3_s2
+  env: ASMP-Go1-Active-v0
+  partner: passive_curriculum_anneal_redraw3_s2
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s2/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:3.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  params: *est128
+  what: the queue's active_curriculum_s2, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 3 s (not 2 s)
+  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  seed: 2
+  walk_checks: 1000000
+- name: passive_curriculum_anneal_redraw3_s2
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s2/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:3.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  params: *est128
+  what: the queue's passive_curriculum_s2, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 3 s (not 2 s)
+  before: +10M passive_base_s2, +5M passive_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  seed: 2
+  walk_checks: 1000000
 # A stronger roughness reward for Active-Roughness (goal 3: its own roughness loss <= 0.8x Passive-SE's on the
 # mean of three seeds; the queue's last stage gives 0.99x / 1.82x / 0.98x, its refits 0.75-1.03x: the
 # behaviour carries no more roughness than Passive-SE's). The queue's curriculum stage at estimation weight
