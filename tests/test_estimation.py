@@ -168,6 +168,51 @@ def test_trainer_replays_the_last_rollouts_and_scores_only_the_newest_heldout_ro
         rollout(4.0, steps=6)
 
 
+def test_trainer_with_settle_steps_trains_only_on_settled_pairs_and_scores_all_heldout():
+    n, h = 8, 3
+    trainer = EstimatorTrainer(Estimator(h), n, updates_per_rollout=1, batch_size=4, heldout_every=4, settle_steps=3)
+    hist = np.zeros((n, h, 47), np.float32)
+    for age in (1, 2, 3, 4):
+        trainer.record(hist, np.full((n, 7), float(age)), np.zeros(n, bool), steps_unchanged=np.full(n, age))
+    _, target, held = trainer.rollout_data()
+    assert int(held.sum()) == 2 * 4 and len(target) == 2 * 4 + 6 * 2  # held-out robots: every step
+    trainer.fit()
+    train = trainer._train[: trainer.replay_size]
+    assert sorted(set(trainer._target[: trainer.replay_size][train, 0].tolist())) == [3.0, 4.0]  # ages 1 and 2 left out
+    assert int(train.sum()) == 6 * 2  # 6 training robots of 8, two settled steps
+    with pytest.raises(ValueError, match="steps_unchanged"):
+        trainer.record(hist, np.zeros((n, 7)), np.zeros(n, bool))
+    with pytest.raises(ValueError, match="settle_steps"):
+        EstimatorTrainer(Estimator(h), n, settle_steps=-1)
+
+
+def test_steps_unchanged_restarts_at_a_redraw_and_at_an_episode_start():
+    cfg = EstimationConfig("passive", ("friction",), history_length=5)
+    base = Go1SB3VecEnv(6, seed=0, episode_length_s=1.0, friction_source="robot", friction_redraw_s=0.3, **SMALL)
+    env = EstimatorVecEnv(base, cfg, Estimator(5))
+    seen: list[tuple[np.ndarray, np.ndarray]] = []
+
+    class Recorder:
+        def record(self, history, target, invalid, steps_unchanged):
+            seen.append((target[:, :2].copy(), steps_unchanged.copy()))
+
+    env.recorder = Recorder()
+    env.reset()
+    dones_at = []
+    for t in range(80):  # 1.6 s: redraws every 0.3 s and one autoreset at 1 s
+        _, _, dones, _ = env.step(np.zeros((6, 12)))
+        dones_at.append(dones.copy())
+    targets = np.stack([s[0] for s in seen])
+    ages = np.stack([s[1] for s in seen])
+    assert ages[0].tolist() == [1] * 6
+    for t in range(1, len(seen)):
+        after_reset = dones_at[t - 1]
+        changed = np.any(targets[t] != targets[t - 1], axis=1) | after_reset
+        np.testing.assert_array_equal(ages[t], np.where(changed, 1, ages[t - 1] + 1))
+    assert (np.diff(targets[:, :, 0], axis=0) != 0).sum() >= 6 * 3  # μ did change under the robots
+    assert ages.max() < 0.3 / base.task.dt + 2  # never longer than one redraw interval
+
+
 def test_checkpoint_from_another_variant_is_refused(tmp_path):
     est = Estimator(30)
     path = tmp_path / "est.pt"

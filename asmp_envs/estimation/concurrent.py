@@ -167,10 +167,17 @@ class ConcurrentEstimation:
         self.num_envs = num_envs
         self.history = np.zeros((num_envs, cfg.history_length, OBS_DIM), np.float32)
         self.estimate = np.zeros((num_envs, len(OUTPUT_NAMES)))
+        # Steps (this one included) for which each robot's μ and roughness targets have stayed as
+        # they are, counted from its episode's start: the trainer can leave out the pairs whose
+        # history began before a change (see ``EstimatorTrainer``'s ``settle_steps``).
+        self.steps_unchanged = np.zeros(num_envs, dtype=np.int64)
+        self._last_target = np.full((num_envs, 2), np.nan)
 
     def reset(self, ids: np.ndarray, obs: np.ndarray) -> None:
         """Fill the history of robots ``ids`` with their first observation and estimate."""
         self.history[ids] = obs[:, None, :]
+        self.steps_unchanged[ids] = 0
+        self._last_target[ids] = np.nan
         self.estimate[ids] = self.estimator.predict(self.history[ids])
 
     def reset_obs(self, obs: np.ndarray, info: dict[str, np.ndarray]) -> np.ndarray:
@@ -203,8 +210,11 @@ class ConcurrentEstimation:
         if total is not None:
             total[info["diverged"]] = 0.0
         info.update(extra)
+        changed = np.any(target[:, :2] != self._last_target, axis=1)  # NaN after a reset: changed
+        self.steps_unchanged = np.where(changed, 1, self.steps_unchanged + 1)
+        self._last_target = target[:, :2].copy()
         if recorder is not None:
-            recorder.record(self.history, target, info["diverged"])
+            recorder.record(self.history, target, info["diverged"], self.steps_unchanged)
         truth, terminal = target, None
         privileged = privileged_features(info, est, target) if self.cfg.privileged_critic else None
         if len(ended):

@@ -56,6 +56,12 @@ class EstimatorTrainer:
     of 1024) reached held-out R² 0.62 on roughness and 0.34 on friction only after ~40 epochs,
     ~10k steps, where the concurrent estimator had −0.03 and 0.06; one epoch
     over each rollout gave ~5 steps per rollout, ~1.4k in a 6M-step run.
+
+    ``settle_steps`` > 0 trains only on pairs whose μ and roughness targets have stayed the same
+    for at least that many steps (the history's length: every observation in it felt the target).
+    Where μ is redrawn within the episode, a history that straddles the change looks like the old
+    μ but is labelled with the new one; a regression fitted on such pairs shrinks every estimate
+    towards the mean. Held-out robots are scored on all their pairs, as they are used.
     """
 
     def __init__(
@@ -68,10 +74,14 @@ class EstimatorTrainer:
         replay_rollouts: int = 4,
         heldout_every: int = 8,
         max_grad_norm: float = 1.0,
+        settle_steps: int = 0,
         seed: int = 0,
     ) -> None:
-        if updates_per_rollout < 0 or batch_size < 1 or replay_rollouts < 1:
-            raise ValueError("updates_per_rollout >= 0, batch_size >= 1 and replay_rollouts >= 1 are required")
+        if updates_per_rollout < 0 or batch_size < 1 or replay_rollouts < 1 or settle_steps < 0:
+            raise ValueError(
+                "updates_per_rollout >= 0, batch_size >= 1, replay_rollouts >= 1 and settle_steps >= 0 are required"
+            )
+        self.settle_steps = int(settle_steps)
         self.estimator = estimator
         self.optimizer = torch.optim.Adam(estimator.parameters(), lr=learning_rate)
         self.updates_per_rollout, self.batch_size = int(updates_per_rollout), int(batch_size)
@@ -95,23 +105,32 @@ class EstimatorTrainer:
         self._rollout_size = 0  # pairs recorded since the last fit
         self._rollout_capacity = 0  # set by the first rollout
 
-    def record(self, history: np.ndarray, target: np.ndarray, invalid: np.ndarray) -> None:
+    def record(
+        self, history: np.ndarray, target: np.ndarray, invalid: np.ndarray, steps_unchanged: np.ndarray | None = None
+    ) -> None:
+        """One step's pairs; ``steps_unchanged`` (N,): for how many steps each robot's μ and
+        roughness targets have been what they are (needed when ``settle_steps`` > 0)."""
         n = len(history)
+        train = ~invalid & ~self.heldout[:n]
+        if self.settle_steps:
+            if steps_unchanged is None:
+                raise ValueError("settle_steps > 0 needs steps_unchanged for every recorded step")
+            train &= np.asarray(steps_unchanged) >= self.settle_steps
         if self._rollout_capacity == 0:  # first rollout: grow until its first fit fixes the size
-            self._append_growing(history, target, invalid)
+            self._append_growing(history, target, invalid, train)
             return
         if self._rollout_size + n > self._rollout_capacity:  # a longer rollout than the first
             raise RuntimeError("rollouts must not grow after the first one; call fit() once per rollout")
         idx = (self._pos + torch.arange(n)) % len(self._hist)
         self._hist[idx] = torch.from_numpy(history)
         self._target[idx] = torch.from_numpy(target.astype(np.float32))
-        self._train[idx] = torch.from_numpy(~invalid & ~self.heldout[:n])
+        self._train[idx] = torch.from_numpy(train)
         self._held_mask[idx] = torch.from_numpy(~invalid & self.heldout[:n])
         self._pos = int((self._pos + n) % len(self._hist))
         self._filled = min(self._filled + n, len(self._hist))
         self._rollout_size += n
 
-    def _append_growing(self, history: np.ndarray, target: np.ndarray, invalid: np.ndarray) -> None:
+    def _append_growing(self, history: np.ndarray, target: np.ndarray, invalid: np.ndarray, train: np.ndarray) -> None:
         n = len(history)
         size = self._rollout_size
         if size + n > len(self._hist):
@@ -120,7 +139,7 @@ class EstimatorTrainer:
         sl = slice(size, size + n)
         self._hist[sl] = torch.from_numpy(history)
         self._target[sl] = torch.from_numpy(target.astype(np.float32))
-        self._train[sl] = torch.from_numpy(~invalid & ~self.heldout[:n])
+        self._train[sl] = torch.from_numpy(train)
         self._held_mask[sl] = torch.from_numpy(~invalid & self.heldout[:n])
         self._rollout_size += n
         self._filled = self._pos = self._rollout_size
@@ -267,6 +286,7 @@ class EstimatorCallback(BaseCallback):
         save_path: str | None = None,
         resume_from: str | None = None,
         learning_rate_schedule: str = "constant",
+        settle_steps: int = 0,
         verbose: int = 0,
     ) -> None:
         super().__init__(verbose)
@@ -281,6 +301,7 @@ class EstimatorCallback(BaseCallback):
             batch_size=batch_size,
             replay_rollouts=replay_rollouts,
             heldout_every=heldout_every,
+            settle_steps=settle_steps,
         )
         self.save_freq = int(save_freq)
         self.save_path = save_path
