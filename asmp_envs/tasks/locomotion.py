@@ -148,7 +148,6 @@ class Go1TerrainTask:
         self.scene: Scene = build_scene(self.world, extra_bodies=payload)
         self.model = self.scene.model
         self.dt = PHYSICS_DT * cfg.substeps
-        self._redraws = cfg.friction_redraw_s is not None
         self.max_episode_steps = int(round(cfg.episode_length_s / self.dt))
         self.batch = mujoco.batch.Batch(self.model, nsim=n, nthread=cfg.nthread)
         b = self.batch
@@ -273,7 +272,7 @@ class Go1TerrainTask:
         for i in (int(k) for k in ids):  # each robot draws from its own generator, always in this order
             rng = self.rngs[i]
             self.tile_friction[i] = self._sample_friction(rng, friction_override)
-            interval = self._redraw_interval(rng)
+            interval = self._redraw_interval(rng)  # drawn even under an override: the later draws stay put
             self.friction_timer[i] = interval if friction_override is None else -1
             xy, yaw = self._sample_spawn(i, rng, options)
             self.spawn_xy[i] = xy
@@ -490,7 +489,7 @@ class Go1TerrainTask:
         self.command_timer -= 1
         for i in np.flatnonzero(self.command_timer <= 0):
             self._resample_command(int(i))
-        if self._redraws:  # μ redrawn within the episode: it applies from the next step
+        if self.cfg.friction_redraw_s is not None:  # μ redrawn within the episode: it applies from the next step
             self.friction_timer -= 1
             self._redraw_friction(np.flatnonzero(self.friction_timer == 0))
         obs = self._observe(None, k)
