@@ -2173,6 +2173,97 @@ trials:
   before: +10M passive_base_s2, +5M passive_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   seed: 2
   walk_checks: 1000000
+# The roughness-rewarded variants through the settled-history stage, against the same seed's settled Passive-SE.
+- name: active_roughness_curriculum_anneal_settle_s0
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_curriculum_anneal_settle_s0
+  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_curriculum_s0/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  params:
+  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
+  what: the queue's active_roughness_curriculum_s0, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
+  before: +10M passive_base_s0, +5M active_roughness_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  seed: 0
+  walk_checks: 1000000
+- name: active_roughness_curriculum_anneal_settle_s1
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_curriculum_anneal_settle_s1
+  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_curriculum_s1/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  params:
+  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
+  what: the queue's active_roughness_curriculum_s1, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
+  before: +10M passive_base_s1, +5M active_roughness_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  seed: 1
+  walk_checks: 1000000
+- name: active_roughness_curriculum_anneal_settle_s2
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_curriculum_anneal_settle_s2
+  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_curriculum_s2/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  params:
+  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
+  what: the queue's active_roughness_curriculum_s2, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
+  before: +10M passive_base_s2, +5M active_roughness_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  seed: 2
+  walk_checks: 1000000
+- name: active_joint_curriculum_anneal_settle_s0
+  env: ASMP-Go1-ActiveJoint-v0
+  partner: passive_curriculum_anneal_settle_s0
+  warm_start: benchmarks/results/asmp/paper/runs/active_joint_curriculum_s0/ppo/ASMP-Go1-ActiveJoint-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  params:
+  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
+  what: the queue's active_joint_curriculum_s0, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
+  before: +10M passive_base_s0, +5M active_joint_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  seed: 0
+  walk_checks: 1000000
+- name: active_joint_curriculum_anneal_settle_s1
+  env: ASMP-Go1-ActiveJoint-v0
+  partner: passive_curriculum_anneal_settle_s1
+  warm_start: benchmarks/results/asmp/paper/runs/active_joint_curriculum_s1/ppo/ASMP-Go1-ActiveJoint-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  params:
+  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
+  what: the queue's active_joint_curriculum_s1, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
+  before: +10M passive_base_s1, +5M active_joint_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  seed: 1
+  walk_checks: 1000000
+- name: active_joint_curriculum_anneal_settle_s2
+  env: ASMP-Go1-ActiveJoint-v0
+  partner: passive_curriculum_anneal_settle_s2
+  warm_start: benchmarks/results/asmp/paper/runs/active_joint_curriculum_s2/ppo/ASMP-Go1-ActiveJoint-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  params:
+  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
+  what: the queue's active_joint_curriculum_s2, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
+  before: +10M passive_base_s2, +5M active_joint_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  seed: 2
+  walk_checks: 1000000
 # A stronger roughness reward for Active-Roughness (goal 3: its own roughness loss <= 0.8x Passive-SE's on the
 # mean of three seeds; the queue's last stage gives 0.99x / 1.82x / 0.98x, its refits 0.75-1.03x: the
 # behaviour carries no more roughness than Passive-SE's). The queue's curriculum stage at estimation weight
