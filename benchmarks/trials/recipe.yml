@@ -1953,7 +1953,7 @@ trials:
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
-  env_kwargs:
+  env_kwargs: &redraw3_active_kwargs
   - privileged_critic:True
   - friction_source:'robot'
   - reward_scale:-3.0
@@ -1976,7 +1976,7 @@ trials:
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
-  env_kwargs:
+  env_kwargs: &redraw3_kwargs
   - privileged_critic:True
   - friction_source:'robot'
   - friction_redraw_s:3.0
@@ -1999,17 +1999,7 @@ trials:
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-3.0
-  - friction_redraw_s:3.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
+  env_kwargs: *redraw3_active_kwargs
   params: *est128
   what: the queue's active_curriculum_s1, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 3 s (not 2 s)
   before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
@@ -2022,16 +2012,7 @@ trials:
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - friction_redraw_s:3.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
+  env_kwargs: *redraw3_kwargs
   params: *est128
   what: the queue's passive_curriculum_s1, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 3 s (not 2 s)
   before: +10M passive_base_s1, +5M passive_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
@@ -2045,17 +2026,7 @@ trials:
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-3.0
-  - friction_redraw_s:3.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
+  env_kwargs: *redraw3_active_kwargs
   params: *est128
   what: the queue's active_curriculum_s2, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 3 s (not 2 s)
   before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
@@ -2068,16 +2039,7 @@ trials:
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - friction_redraw_s:3.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
+  env_kwargs: *redraw3_kwargs
   params: *est128
   what: the queue's passive_curriculum_s2, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 3 s (not 2 s)
   before: +10M passive_base_s2, +5M passive_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
@@ -2095,7 +2057,7 @@ trials:
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_active_kwargs
-  params:
+  params: &est128_settle
   - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
   what: the queue's active_curriculum_s0, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
   before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
@@ -2109,8 +2071,7 @@ trials:
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_kwargs
-  params:
-  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
+  params: *est128_settle
   what: the queue's passive_curriculum_s0, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
   before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   seed: 0
@@ -2124,8 +2085,7 @@ trials:
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_active_kwargs
-  params:
-  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
+  params: *est128_settle
   what: the queue's active_curriculum_s1, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
   before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   seed: 1
@@ -2138,8 +2098,7 @@ trials:
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_kwargs
-  params:
-  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
+  params: *est128_settle
   what: the queue's passive_curriculum_s1, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
   before: +10M passive_base_s1, +5M passive_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   seed: 1
@@ -2153,8 +2112,7 @@ trials:
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_active_kwargs
-  params:
-  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
+  params: *est128_settle
   what: the queue's active_curriculum_s2, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
   before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   seed: 2
@@ -2167,8 +2125,7 @@ trials:
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_kwargs
-  params:
-  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
+  params: *est128_settle
   what: the queue's passive_curriculum_s2, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
   before: +10M passive_base_s2, +5M passive_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   seed: 2
@@ -2183,8 +2140,7 @@ trials:
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_active_kwargs
-  params:
-  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
+  params: *est128_settle
   what: the queue's active_roughness_curriculum_s0, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
   before: +10M passive_base_s0, +5M active_roughness_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   seed: 0
@@ -2198,8 +2154,7 @@ trials:
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_active_kwargs
-  params:
-  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
+  params: *est128_settle
   what: the queue's active_roughness_curriculum_s1, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
   before: +10M passive_base_s1, +5M active_roughness_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   seed: 1
@@ -2213,8 +2168,7 @@ trials:
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_active_kwargs
-  params:
-  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
+  params: *est128_settle
   what: the queue's active_roughness_curriculum_s2, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
   before: +10M passive_base_s2, +5M active_roughness_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   seed: 2
@@ -2228,8 +2182,7 @@ trials:
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_active_kwargs
-  params:
-  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
+  params: *est128_settle
   what: the queue's active_joint_curriculum_s0, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
   before: +10M passive_base_s0, +5M active_joint_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   seed: 0
@@ -2243,8 +2196,7 @@ trials:
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_active_kwargs
-  params:
-  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
+  params: *est128_settle
   what: the queue's active_joint_curriculum_s1, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
   before: +10M passive_base_s1, +5M active_joint_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   seed: 1
@@ -2258,8 +2210,7 @@ trials:
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_active_kwargs
-  params:
-  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
+  params: *est128_settle
   what: the queue's active_joint_curriculum_s2, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
   before: +10M passive_base_s2, +5M active_joint_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   seed: 2
