@@ -28,6 +28,44 @@ def test_bad_queue_files_say_what_is_wrong(tmp_path):
         load_trials(path)
 
 
+def test_a_trial_with_seeds_is_one_trial_per_seed_with_its_seed_in_every_string(tmp_path):
+    path = tmp_path / "q.yml"
+    path.write_text(
+        "trials:\n"
+        "- name: p_x_s{seed}\n  env: ASMP-Go1-Passive-v0\n  seeds: [2, 0]\n"
+        "  warm_start: runs/p_s{seed}/ppo\n  what: p_s{seed}, then x\n"
+        "  params: [\"callback:[{'C': {'n': 8}}]\"]\n"
+        "- name: a_x_s{seed}\n  env: ASMP-Go1-Active-v0\n  partner: p_x_s{seed}\n  seeds: [2, 0]\n"
+        "  env_kwargs: ['world_seed:{seed}', 'reward_scale:-3.0']\n"
+        "- name: a_y_s1\n  env: ASMP-Go1-Active-v0\n  seed: 1\n"
+    )
+    trials = load_trials(path, logs=tmp_path / "logs", out=tmp_path / "out")
+    assert list(trials) == ["p_x_s2", "p_x_s0", "a_x_s2", "a_x_s0", "a_y_s1"]  # the file's order, seeds as listed
+    p2, a0 = trials["p_x_s2"], trials["a_x_s0"]
+    assert (p2.seed, p2.warm_start, p2.what, p2.partner) == (2, "runs/p_s2/ppo", "p_s2, then x", "p_x_s2")
+    assert p2.params == ("callback:[{'C': {'n': 8}}]",)  # literal braces left alone
+    assert (a0.seed, a0.partner, a0.env_kwargs) == (0, "p_x_s0", ("world_seed:0", "reward_scale:-3.0"))
+    assert trials["a_y_s1"].seed == 1
+    assert a0.command()[a0.command().index("--seed") + 1] == "0"
+    for bad, message in [
+        ("seeds: [0, 1]\n  seed: 0", "without a seed beside it"),
+        ("seeds: []", "non-empty list of integers"),
+        ("seeds: [0, '1']", "non-empty list of integers"),
+    ]:
+        path.write_text(f"trials:\n- name: t_s{{seed}}\n  env: E\n  {bad}\n")
+        with pytest.raises(ValueError, match=message):
+            load_trials(path)
+    path.write_text("trials:\n- name: t_s0\n  env: E\n  seeds: [0, 1]\n")
+    with pytest.raises(ValueError, match="needs \\{seed\\} in its name"):
+        load_trials(path)
+    path.write_text("trials:\n- name: t_s{seed}\n  env: E\n  seeds: [0, 0]\n")
+    with pytest.raises(ValueError, match="defined twice"):
+        load_trials(path)
+    path.write_text("trials:\n- just a name\n")
+    with pytest.raises(ValueError, match="a trial is a mapping"):
+        load_trials(path)
+
+
 def test_a_chain_of_stages_resolves_to_the_runs_it_starts_from(tmp_path):
     common = dict(logs=tmp_path / "logs", out=tmp_path / "out", seed=0)
     base = Trial("p_base_s0", "ASMP-Go1-Passive-v0", "p_base_s0", steps=100, **common)

@@ -97,10 +97,34 @@ def stage_tag(name: str, tags: Iterable[str]) -> str | None:
     return next((t for t in sorted(tags, key=len, reverse=True) if rest.endswith(f"_{t}")), None)
 
 
+def _per_seed(item: dict, where: str) -> list[dict]:
+    """A trial mapping with ``seeds: [0, 1, 2]`` stands for one trial per seed, in that order:
+    ``{seed}`` in its strings (name, partner, warm start, kwargs, ...) is that seed."""
+    if not isinstance(item, dict):
+        raise ValueError(f"{where}: a trial is a mapping of Trial's fields, got {item!r}")
+    if "seeds" not in item:
+        return [item]
+    seeds = item["seeds"]
+    if "seed" in item or not isinstance(seeds, list) or not seeds or not all(type(s) is int for s in seeds):
+        raise ValueError(f"{where}: seeds must be a non-empty list of integers, without a seed beside it")
+    if "{seed}" not in str(item.get("name", "")):
+        raise ValueError(f"{where}: a trial with seeds needs {{seed}} in its name")
+
+    def put(value: Any, seed: int) -> Any:
+        if isinstance(value, str):
+            return value.replace("{seed}", str(seed))  # not str.format: kwargs hold literal braces
+        if isinstance(value, list):
+            return [put(v, seed) for v in value]
+        return value
+
+    return [{**{k: put(v, s) for k, v in item.items() if k != "seeds"}, "seed": s} for s in seeds]
+
+
 def load_trials(path: str | Path, **common: Any) -> dict[str, Trial]:
     """The trials of a YAML queue file: ``logs`` and ``out`` (relative to the repository) at the
     top, then ``trials``, a list of mappings of ``Trial``'s fields (YAML anchors welcome for the
-    kwargs they share). ``common`` overrides the file's ``logs`` / ``out`` (the tests shrink it)."""
+    kwargs they share; ``seeds``, a list, makes one trial per seed of a mapping whose strings say
+    ``{seed}``). ``common`` overrides the file's ``logs`` / ``out`` (the tests shrink it)."""
     path = Path(path)
     data = yaml.safe_load(path.read_text())
     if not isinstance(data, dict) or not isinstance(data.get("trials"), list):
@@ -112,7 +136,8 @@ def load_trials(path: str | Path, **common: Any) -> dict[str, Trial]:
     }
     settings.update(common)
     trials: dict[str, Trial] = {}
-    for i, item in enumerate(data["trials"]):
+    items = [(i, one) for i, item in enumerate(data["trials"]) for one in _per_seed(item, f"{path}: trial {i}")]
+    for i, item in items:
         unknown = set(item) - known
         if unknown or "name" not in item or "env" not in item:
             raise ValueError(

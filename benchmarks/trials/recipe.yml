@@ -1,6 +1,7 @@
 # The Active-SE recipe trials of benchmarks/asmp_recipe.py (one seed each; each names the Passive-SE
 # trial it is compared with, its partner). Read by zoo.experiments.load_trials: every key is a field of
-# zoo.experiments.Trial; warm_start names a run folder (relative to the repository) or null.
+# zoo.experiments.Trial; warm_start names a run folder (relative to the repository) or null. A block with
+# seeds: [...] is one trial per seed, in that order, with {seed} in its strings replaced by the seed.
 logs: logs/recipe
 out: benchmarks/results/asmp/recipe
 trials:
@@ -251,43 +252,18 @@ trials:
   - learning_rate:0.0
   what: passive_paper_s0_rough, then 2M steps on the default tiles with the policy frozen
   before: +10M passive_base_s0, +5M passive_s0, +4M passive_paper_s0_rough
-- name: active_log_s0
+- name: active_log_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-Active-v0
-  partner: paper/passive_s0
-  warm_start: logs/paper/passive_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  partner: paper/passive_s{seed}
+  warm_start: logs/paper/passive_base_s{seed}/ppo/ASMP-Go1-Passive-v0_1
   env_kwargs:
   - privileged_critic:True
   - friction_source:'robot'
   - reward_scale:-6.0
   - reward_form:'log'
-  what: as paper/active_s0, the reward's log form, weight −6
-  before: +10M passive_base_s0
-  walk_checks: 1000000
-- name: active_log_s1
-  env: ASMP-Go1-Active-v0
-  partner: paper/passive_s1
-  warm_start: logs/paper/passive_base_s1/ppo/ASMP-Go1-Passive-v0_1
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-6.0
-  - reward_form:'log'
-  what: as paper/active_s1, the reward's log form, weight −6
-  before: +10M passive_base_s1
-  seed: 1
-  walk_checks: 1000000
-- name: active_log_s2
-  env: ASMP-Go1-Active-v0
-  partner: paper/passive_s2
-  warm_start: logs/paper/passive_base_s2/ppo/ASMP-Go1-Passive-v0_1
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-6.0
-  - reward_form:'log'
-  what: as paper/active_s2, the reward's log form, weight −6
-  before: +10M passive_base_s2
-  seed: 2
+  what: as paper/active_s{seed}, the reward's log form, weight −6
+  before: +10M passive_base_s{seed}
   walk_checks: 1000000
 - name: passive_rough_base_s0
   env: ASMP-Go1-Passive-v0
@@ -358,78 +334,30 @@ trials:
   what: as active_log_s0, the estimator 128 Adam steps per rollout (not 32)
   before: +10M passive_base_s0
   walk_checks: 1000000
-- name: passive_clear_s0
+- name: passive_clear_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-Passive-v0
-  warm_start: logs/paper/passive_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  warm_start: logs/paper/passive_base_s{seed}/ppo/ASMP-Go1-Passive-v0_1
   env_kwargs:
   - privileged_critic:True
   - friction_source:'robot'
   - reward_scales:{'feet_clearance':-30.0}
-  what: as paper/passive_s0, with the feet_clearance term (−30)
-  before: +10M passive_base_s0
+  what: as paper/passive_s{seed}, with the feet_clearance term (−30)
+  before: +10M passive_base_s{seed}
   walk_checks: 1000000
-- name: active_log_clear_s0
+- name: active_log_clear_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-Active-v0
-  partner: passive_clear_s0
-  warm_start: logs/paper/passive_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  partner: passive_clear_s{seed}
+  warm_start: logs/paper/passive_base_s{seed}/ppo/ASMP-Go1-Passive-v0_1
   env_kwargs:
   - privileged_critic:True
   - friction_source:'robot'
   - reward_scale:-6.0
   - reward_form:'log'
   - reward_scales:{'feet_clearance':-30.0}
-  what: as active_log_s0, with the feet_clearance term (−30)
-  before: +10M passive_base_s0
-  walk_checks: 1000000
-- name: passive_clear_s1
-  env: ASMP-Go1-Passive-v0
-  warm_start: logs/paper/passive_base_s1/ppo/ASMP-Go1-Passive-v0_1
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scales:{'feet_clearance':-30.0}
-  what: as paper/passive_s1, with the feet_clearance term (−30)
-  before: +10M passive_base_s1
-  seed: 1
-  walk_checks: 1000000
-- name: active_log_clear_s1
-  env: ASMP-Go1-Active-v0
-  partner: passive_clear_s1
-  warm_start: logs/paper/passive_base_s1/ppo/ASMP-Go1-Passive-v0_1
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-6.0
-  - reward_form:'log'
-  - reward_scales:{'feet_clearance':-30.0}
-  what: as active_log_s1, with the feet_clearance term (−30)
-  before: +10M passive_base_s1
-  seed: 1
-  walk_checks: 1000000
-- name: passive_clear_s2
-  env: ASMP-Go1-Passive-v0
-  warm_start: logs/paper/passive_base_s2/ppo/ASMP-Go1-Passive-v0_1
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scales:{'feet_clearance':-30.0}
-  what: as paper/passive_s2, with the feet_clearance term (−30)
-  before: +10M passive_base_s2
-  seed: 2
-  walk_checks: 1000000
-- name: active_log_clear_s2
-  env: ASMP-Go1-Active-v0
-  partner: passive_clear_s2
-  warm_start: logs/paper/passive_base_s2/ppo/ASMP-Go1-Passive-v0_1
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-6.0
-  - reward_form:'log'
-  - reward_scales:{'feet_clearance':-30.0}
-  what: as active_log_s2, with the feet_clearance term (−30)
-  before: +10M passive_base_s2
-  seed: 2
+  what: as active_log_s{seed}, with the feet_clearance term (−30)
+  before: +10M passive_base_s{seed}
   walk_checks: 1000000
 - name: passive_roughbase_clear_s0
   env: ASMP-Go1-Passive-v0
@@ -479,78 +407,30 @@ trials:
   what: as active_log_s0, μ from U(0.25, 2.0) in the branch
   before: +10M passive_base_s0
   walk_checks: 1000000
-- name: passive_fwd_s0
+- name: passive_fwd_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-Passive-v0
-  warm_start: logs/paper/passive_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  warm_start: logs/paper/passive_base_s{seed}/ppo/ASMP-Go1-Passive-v0_1
   env_kwargs:
   - privileged_critic:True
   - friction_source:'robot'
   - command_vx_range:[0.5,1.5]
-  what: as paper/passive_s0, forward commands vx ∈ [0.5, 1.5] in the branch
-  before: +10M passive_base_s0
+  what: as paper/passive_s{seed}, forward commands vx ∈ [0.5, 1.5] in the branch
+  before: +10M passive_base_s{seed}
   walk_checks: 1000000
-- name: active_log_fwd_s0
+- name: active_log_fwd_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-Active-v0
-  partner: passive_fwd_s0
-  warm_start: logs/paper/passive_base_s0/ppo/ASMP-Go1-Passive-v0_1
+  partner: passive_fwd_s{seed}
+  warm_start: logs/paper/passive_base_s{seed}/ppo/ASMP-Go1-Passive-v0_1
   env_kwargs:
   - privileged_critic:True
   - friction_source:'robot'
   - reward_scale:-6.0
   - reward_form:'log'
   - command_vx_range:[0.5,1.5]
-  what: as active_log_s0, forward commands vx ∈ [0.5, 1.5] in the branch
-  before: +10M passive_base_s0
-  walk_checks: 1000000
-- name: passive_fwd_s1
-  env: ASMP-Go1-Passive-v0
-  warm_start: logs/paper/passive_base_s1/ppo/ASMP-Go1-Passive-v0_1
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - command_vx_range:[0.5,1.5]
-  what: as paper/passive_s1, forward commands vx ∈ [0.5, 1.5] in the branch
-  before: +10M passive_base_s1
-  seed: 1
-  walk_checks: 1000000
-- name: active_log_fwd_s1
-  env: ASMP-Go1-Active-v0
-  partner: passive_fwd_s1
-  warm_start: logs/paper/passive_base_s1/ppo/ASMP-Go1-Passive-v0_1
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-6.0
-  - reward_form:'log'
-  - command_vx_range:[0.5,1.5]
-  what: as active_log_s1, forward commands vx ∈ [0.5, 1.5] in the branch
-  before: +10M passive_base_s1
-  seed: 1
-  walk_checks: 1000000
-- name: passive_fwd_s2
-  env: ASMP-Go1-Passive-v0
-  warm_start: logs/paper/passive_base_s2/ppo/ASMP-Go1-Passive-v0_1
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - command_vx_range:[0.5,1.5]
-  what: as paper/passive_s2, forward commands vx ∈ [0.5, 1.5] in the branch
-  before: +10M passive_base_s2
-  seed: 2
-  walk_checks: 1000000
-- name: active_log_fwd_s2
-  env: ASMP-Go1-Active-v0
-  partner: passive_fwd_s2
-  warm_start: logs/paper/passive_base_s2/ppo/ASMP-Go1-Passive-v0_1
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-6.0
-  - reward_form:'log'
-  - command_vx_range:[0.5,1.5]
-  what: as active_log_s2, forward commands vx ∈ [0.5, 1.5] in the branch
-  before: +10M passive_base_s2
-  seed: 2
+  what: as active_log_s{seed}, forward commands vx ∈ [0.5, 1.5] in the branch
+  before: +10M passive_base_s{seed}
   walk_checks: 1000000
 # Re-sensing (issue "Active-SE on every seed", goal 4): the staged pair of seed 1, then one more
 # estimator stage (policy frozen) with μ redrawn every 2 s within the episode, so that μ changes under
@@ -766,113 +646,41 @@ trials:
   walk_checks: 1000000
 # The roughness-rewarded variants were never staged: the deterministic estimator stage straight from their
 # branches (seeds 0, 1, 2), against the Passive-SE branch given the same stage.
-- name: passive_branch_detfit_s1
+- name: passive_branch_detfit_s{seed}
+  seeds: [1, 0, 2]
   env: ASMP-Go1-Passive-v0
-  partner: passive_branch_detfit_s1
-  warm_start: benchmarks/results/asmp/paper/runs/passive_s1/ppo/ASMP-Go1-Passive-v0_1
+  partner: passive_branch_detfit_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/passive_s{seed}/ppo/ASMP-Go1-Passive-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
   env_kwargs: *detfit_kwargs
-  what: passive_s1 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
-  before: +10M passive_base_s1, +5M passive_s1
-  seed: 1
+  what: passive_s{seed} (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}
   walk_checks: 1000000
-- name: active_roughness_detfit_s1
+- name: active_roughness_detfit_s{seed}
+  seeds: [1, 0, 2]
   env: ASMP-Go1-ActiveRoughness-v0
-  partner: passive_branch_detfit_s1
-  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_s1/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  partner: passive_branch_detfit_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_s{seed}/ppo/ASMP-Go1-ActiveRoughness-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
   env_kwargs: *detfit_active_kwargs
-  what: active_roughness_s1 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
-  before: +10M passive_base_s1, +5M active_roughness_s1
-  seed: 1
+  what: active_roughness_s{seed} (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
+  before: +10M passive_base_s{seed}, +5M active_roughness_s{seed}
   walk_checks: 1000000
-- name: active_joint_detfit_s1
+- name: active_joint_detfit_s{seed}
+  seeds: [1, 0, 2]
   env: ASMP-Go1-ActiveJoint-v0
-  partner: passive_branch_detfit_s1
-  warm_start: benchmarks/results/asmp/paper/runs/active_joint_s1/ppo/ASMP-Go1-ActiveJoint-v0_1
+  partner: passive_branch_detfit_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_joint_s{seed}/ppo/ASMP-Go1-ActiveJoint-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
   env_kwargs: *detfit_active_kwargs
-  what: active_joint_s1 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
-  before: +10M passive_base_s1, +5M active_joint_s1
-  seed: 1
-  walk_checks: 1000000
-- name: passive_branch_detfit_s0
-  env: ASMP-Go1-Passive-v0
-  partner: passive_branch_detfit_s0
-  warm_start: benchmarks/results/asmp/paper/runs/passive_s0/ppo/ASMP-Go1-Passive-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  env_kwargs: *detfit_kwargs
-  what: passive_s0 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
-  before: +10M passive_base_s0, +5M passive_s0
-  seed: 0
-  walk_checks: 1000000
-- name: active_roughness_detfit_s0
-  env: ASMP-Go1-ActiveRoughness-v0
-  partner: passive_branch_detfit_s0
-  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_s0/ppo/ASMP-Go1-ActiveRoughness-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  env_kwargs: *detfit_active_kwargs
-  what: active_roughness_s0 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
-  before: +10M passive_base_s0, +5M active_roughness_s0
-  seed: 0
-  walk_checks: 1000000
-- name: active_joint_detfit_s0
-  env: ASMP-Go1-ActiveJoint-v0
-  partner: passive_branch_detfit_s0
-  warm_start: benchmarks/results/asmp/paper/runs/active_joint_s0/ppo/ASMP-Go1-ActiveJoint-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  env_kwargs: *detfit_active_kwargs
-  what: active_joint_s0 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
-  before: +10M passive_base_s0, +5M active_joint_s0
-  seed: 0
-  walk_checks: 1000000
-- name: passive_branch_detfit_s2
-  env: ASMP-Go1-Passive-v0
-  partner: passive_branch_detfit_s2
-  warm_start: benchmarks/results/asmp/paper/runs/passive_s2/ppo/ASMP-Go1-Passive-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  env_kwargs: *detfit_kwargs
-  what: passive_s2 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
-  before: +10M passive_base_s2, +5M passive_s2
-  seed: 2
-  walk_checks: 1000000
-- name: active_roughness_detfit_s2
-  env: ASMP-Go1-ActiveRoughness-v0
-  partner: passive_branch_detfit_s2
-  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_s2/ppo/ASMP-Go1-ActiveRoughness-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  env_kwargs: *detfit_active_kwargs
-  what: active_roughness_s2 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
-  before: +10M passive_base_s2, +5M active_roughness_s2
-  seed: 2
-  walk_checks: 1000000
-- name: active_joint_detfit_s2
-  env: ASMP-Go1-ActiveJoint-v0
-  partner: passive_branch_detfit_s2
-  warm_start: benchmarks/results/asmp/paper/runs/active_joint_s2/ppo/ASMP-Go1-ActiveJoint-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  env_kwargs: *detfit_active_kwargs
-  what: active_joint_s2 (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
-  before: +10M passive_base_s2, +5M active_joint_s2
-  seed: 2
+  what: active_joint_s{seed} (the branch), then 1M steps of estimator stage acting deterministically at 1 m/s forward on 8 m tiles
+  before: +10M passive_base_s{seed}, +5M active_joint_s{seed}
   walk_checks: 1000000
 # The estimator's Adam step size annealed linearly to 0 over the deterministic stage (EstimatorCallback's
 # learning_rate_schedule: linear), from the paper queue's seed-2 pair before its detfit stage: seed 2's
@@ -910,119 +718,43 @@ trials:
 # active_detfit_anneal_s2: detfit and anneal in one), against the Passive-SE branch given the same stage.
 # With a constant step size the branch+detfit partners' own roughness R² went 0.82 / 0.14 / 0.39 over seeds
 # 0 / 1 / 2: the reading a stage ends with was erratic until the anneal.
-- name: passive_branch_detanneal_s0
+- name: passive_branch_detanneal_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-Passive-v0
-  warm_start: benchmarks/results/asmp/paper/runs/passive_s0/ppo/ASMP-Go1-Passive-v0_1
+  warm_start: benchmarks/results/asmp/paper/runs/passive_s{seed}/ppo/ASMP-Go1-Passive-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_kwargs
-  what: passive_s0 (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
-  before: +10M passive_base_s0, +5M passive_s0
-  seed: 0
+  what: passive_s{seed} (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}
   walk_checks: 1000000
-- name: active_roughness_detanneal_s0
+- name: active_roughness_detanneal_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-ActiveRoughness-v0
-  partner: passive_branch_detanneal_s0
-  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_s0/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  partner: passive_branch_detanneal_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_s{seed}/ppo/ASMP-Go1-ActiveRoughness-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_active_kwargs
-  what: active_roughness_s0 (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
-  before: +10M passive_base_s0, +5M active_roughness_s0
-  seed: 0
+  what: active_roughness_s{seed} (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
+  before: +10M passive_base_s{seed}, +5M active_roughness_s{seed}
   walk_checks: 1000000
-- name: active_joint_detanneal_s0
+- name: active_joint_detanneal_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-ActiveJoint-v0
-  partner: passive_branch_detanneal_s0
-  warm_start: benchmarks/results/asmp/paper/runs/active_joint_s0/ppo/ASMP-Go1-ActiveJoint-v0_1
+  partner: passive_branch_detanneal_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_joint_s{seed}/ppo/ASMP-Go1-ActiveJoint-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_active_kwargs
-  what: active_joint_s0 (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
-  before: +10M passive_base_s0, +5M active_joint_s0
-  seed: 0
-  walk_checks: 1000000
-- name: passive_branch_detanneal_s1
-  env: ASMP-Go1-Passive-v0
-  warm_start: benchmarks/results/asmp/paper/runs/passive_s1/ppo/ASMP-Go1-Passive-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *detfit_kwargs
-  what: passive_s1 (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
-  before: +10M passive_base_s1, +5M passive_s1
-  seed: 1
-  walk_checks: 1000000
-- name: active_roughness_detanneal_s1
-  env: ASMP-Go1-ActiveRoughness-v0
-  partner: passive_branch_detanneal_s1
-  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_s1/ppo/ASMP-Go1-ActiveRoughness-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *detfit_active_kwargs
-  what: active_roughness_s1 (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
-  before: +10M passive_base_s1, +5M active_roughness_s1
-  seed: 1
-  walk_checks: 1000000
-- name: active_joint_detanneal_s1
-  env: ASMP-Go1-ActiveJoint-v0
-  partner: passive_branch_detanneal_s1
-  warm_start: benchmarks/results/asmp/paper/runs/active_joint_s1/ppo/ASMP-Go1-ActiveJoint-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *detfit_active_kwargs
-  what: active_joint_s1 (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
-  before: +10M passive_base_s1, +5M active_joint_s1
-  seed: 1
-  walk_checks: 1000000
-- name: passive_branch_detanneal_s2
-  env: ASMP-Go1-Passive-v0
-  warm_start: benchmarks/results/asmp/paper/runs/passive_s2/ppo/ASMP-Go1-Passive-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *detfit_kwargs
-  what: passive_s2 (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
-  before: +10M passive_base_s2, +5M passive_s2
-  seed: 2
-  walk_checks: 1000000
-- name: active_roughness_detanneal_s2
-  env: ASMP-Go1-ActiveRoughness-v0
-  partner: passive_branch_detanneal_s2
-  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_s2/ppo/ASMP-Go1-ActiveRoughness-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *detfit_active_kwargs
-  what: active_roughness_s2 (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
-  before: +10M passive_base_s2, +5M active_roughness_s2
-  seed: 2
-  walk_checks: 1000000
-- name: active_joint_detanneal_s2
-  env: ASMP-Go1-ActiveJoint-v0
-  partner: passive_branch_detanneal_s2
-  warm_start: benchmarks/results/asmp/paper/runs/active_joint_s2/ppo/ASMP-Go1-ActiveJoint-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *detfit_active_kwargs
-  what: active_joint_s2 (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
-  before: +10M passive_base_s2, +5M active_joint_s2
-  seed: 2
+  what: active_joint_s{seed} (the branch), then 1M steps of the deterministic estimator stage at 1 m/s on 8 m tiles, the step size annealed to 0
+  before: +10M passive_base_s{seed}, +5M active_joint_s{seed}
   walk_checks: 1000000
 # The falls lever (goal 2) after the last stage: the paper queue's annealed Active-SE of seed 0 (8 falls on
 # mu >= 0.5 of 1152; its partner passive_anneal_s0 5) given 3M more steps of the policy stage (estimator
@@ -1271,10 +1003,11 @@ trials:
 # values; the refit takes ~9750 Adam steps of 1024 on its frozen data, the 1M-step estimator stage 46
 # rollouts x 32 = ~1500. The queue's curriculum_anneal stage again from its curriculum runs, with 128 steps
 # per rollout (est4x of the branches, where the policy still moved, was tried at 5M steps: 0.81x on-policy).
-- name: active_curriculum_anneal_est4x_s0
+- name: active_curriculum_anneal_est4x_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-Active-v0
-  partner: passive_curriculum_anneal_est4x_s0
-  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s0/ppo/ASMP-Go1-Active-v0_1
+  partner: passive_curriculum_anneal_est4x_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s{seed}/ppo/ASMP-Go1-Active-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
@@ -1282,13 +1015,13 @@ trials:
   env_kwargs: *detfit_active_kwargs
   params:
   - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
-  what: the queue's active_curriculum_s0, then its curriculum_anneal stage with 128 estimator steps per rollout (not 32)
-  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 0
+  what: the queue's active_curriculum_s{seed}, then its curriculum_anneal stage with 128 estimator steps per rollout (not 32)
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   walk_checks: 1000000
-- name: passive_curriculum_anneal_est4x_s0
+- name: passive_curriculum_anneal_est4x_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-Passive-v0
-  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s0/ppo/ASMP-Go1-Passive-v0_1
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s{seed}/ppo/ASMP-Go1-Passive-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
@@ -1296,67 +1029,8 @@ trials:
   env_kwargs: *detfit_kwargs
   params:
   - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
-  what: the queue's passive_curriculum_s0, then its curriculum_anneal stage with 128 estimator steps per rollout (not 32)
-  before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 0
-  walk_checks: 1000000
-- name: active_curriculum_anneal_est4x_s1
-  env: ASMP-Go1-Active-v0
-  partner: passive_curriculum_anneal_est4x_s1
-  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s1/ppo/ASMP-Go1-Active-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *detfit_active_kwargs
-  params:
-  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
-  what: the queue's active_curriculum_s1, then its curriculum_anneal stage with 128 estimator steps per rollout (not 32)
-  before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 1
-  walk_checks: 1000000
-- name: passive_curriculum_anneal_est4x_s1
-  env: ASMP-Go1-Passive-v0
-  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s1/ppo/ASMP-Go1-Passive-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *detfit_kwargs
-  params:
-  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
-  what: the queue's passive_curriculum_s1, then its curriculum_anneal stage with 128 estimator steps per rollout (not 32)
-  before: +10M passive_base_s1, +5M passive_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 1
-  walk_checks: 1000000
-- name: active_curriculum_anneal_est4x_s2
-  env: ASMP-Go1-Active-v0
-  partner: passive_curriculum_anneal_est4x_s2
-  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s2/ppo/ASMP-Go1-Active-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *detfit_active_kwargs
-  params:
-  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
-  what: the queue's active_curriculum_s2, then its curriculum_anneal stage with 128 estimator steps per rollout (not 32)
-  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 2
-  walk_checks: 1000000
-- name: passive_curriculum_anneal_est4x_s2
-  env: ASMP-Go1-Passive-v0
-  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s2/ppo/ASMP-Go1-Passive-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *detfit_kwargs
-  params:
-  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
-  what: the queue's passive_curriculum_s2, then its curriculum_anneal stage with 128 estimator steps per rollout (not 32)
-  before: +10M passive_base_s2, +5M passive_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 2
+  what: the queue's passive_curriculum_s{seed}, then its curriculum_anneal stage with 128 estimator steps per rollout (not 32)
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   walk_checks: 1000000
 # A fall penalty against the falls (goal 2; seed 2, where the 4 cm count of the queue's last runs is
 # Active-SE 15 of 1056 against its partner's 8): with the policy reading the true parameters in place of
@@ -1440,10 +1114,11 @@ trials:
   before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal
   seed: 1
   walk_checks: 1000000
-- name: active_curriculum_w1_anneal_s0
+- name: active_curriculum_w1_anneal_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-Active-v0
-  partner: paper/passive_curriculum_anneal_s0
-  warm_start: benchmarks/results/asmp/recipe/runs/active_curriculum_w1_s0/ppo/ASMP-Go1-Active-v0_1
+  partner: paper/passive_curriculum_anneal_s{seed}
+  warm_start: benchmarks/results/asmp/recipe/runs/active_curriculum_w1_s{seed}/ppo/ASMP-Go1-Active-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
@@ -1461,59 +1136,8 @@ trials:
   - tile_cols:4
   params:
   - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
-  what: active_curriculum_w1_s0, then the queue's curriculum_anneal stage (128 estimator steps per rollout)
-  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (w −1)
-  seed: 0
-  walk_checks: 1000000
-- name: active_curriculum_w1_anneal_s1
-  env: ASMP-Go1-Active-v0
-  partner: paper/passive_curriculum_anneal_s1
-  warm_start: benchmarks/results/asmp/recipe/runs/active_curriculum_w1_s1/ppo/ASMP-Go1-Active-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-1.0
-  - friction_redraw_s:2.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  params:
-  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
-  what: active_curriculum_w1_s1, then the queue's curriculum_anneal stage (128 estimator steps per rollout)
-  before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (w −1)
-  seed: 1
-  walk_checks: 1000000
-- name: active_curriculum_w1_anneal_s2
-  env: ASMP-Go1-Active-v0
-  partner: paper/passive_curriculum_anneal_s2
-  warm_start: benchmarks/results/asmp/recipe/runs/active_curriculum_w1_s2/ppo/ASMP-Go1-Active-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-1.0
-  - friction_redraw_s:2.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  params:
-  - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8}}]'
-  what: active_curriculum_w1_s2, then the queue's curriculum_anneal stage (128 estimator steps per rollout)
-  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (w −1)
-  seed: 2
+  what: active_curriculum_w1_s{seed}, then the queue's curriculum_anneal stage (128 estimator steps per rollout)
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (w −1)
   walk_checks: 1000000
 # The fall-penalty pair's estimator, as the queue follows every policy stage: the frozen estimator of
 # passive_curriculum_fallpen_s2 read every mu about twice too high after its policy changed (its falls
@@ -1757,10 +1381,11 @@ trials:
 # queue (*_curriculum_anneal_est4x_s0) redraws mu every 2 s, which a refit in that world shows costs most of
 # the own estimator's gap to the grid refit; mu per 4 m tile without redraws narrowed the gap (2.37x ->
 # 2.05x) and widened the re-sensing error (0.259 -> 0.299). The same stage with mu redrawn every 4 s.
-- name: active_curriculum_anneal_redraw4_s0
+- name: active_curriculum_anneal_redraw4_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-Active-v0
-  partner: passive_curriculum_anneal_redraw4_s0
-  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s0/ppo/ASMP-Go1-Active-v0_1
+  partner: passive_curriculum_anneal_redraw4_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s{seed}/ppo/ASMP-Go1-Active-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
@@ -1777,13 +1402,13 @@ trials:
   - tile_rows:4
   - tile_cols:4
   params: *est128
-  what: the queue's active_curriculum_s0, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 4 s (not 2 s)
-  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 0
+  what: the queue's active_curriculum_s{seed}, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 4 s (not 2 s)
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   walk_checks: 1000000
-- name: passive_curriculum_anneal_redraw4_s0
+- name: passive_curriculum_anneal_redraw4_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-Passive-v0
-  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s0/ppo/ASMP-Go1-Passive-v0_1
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s{seed}/ppo/ASMP-Go1-Passive-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
@@ -1799,101 +1424,8 @@ trials:
   - tile_rows:4
   - tile_cols:4
   params: *est128
-  what: the queue's passive_curriculum_s0, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 4 s (not 2 s)
-  before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 0
-  walk_checks: 1000000
-- name: active_curriculum_anneal_redraw4_s1
-  env: ASMP-Go1-Active-v0
-  partner: passive_curriculum_anneal_redraw4_s1
-  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s1/ppo/ASMP-Go1-Active-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-3.0
-  - friction_redraw_s:4.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  params: *est128
-  what: the queue's active_curriculum_s1, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 4 s (not 2 s)
-  before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 1
-  walk_checks: 1000000
-- name: passive_curriculum_anneal_redraw4_s1
-  env: ASMP-Go1-Passive-v0
-  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s1/ppo/ASMP-Go1-Passive-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - friction_redraw_s:4.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  params: *est128
-  what: the queue's passive_curriculum_s1, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 4 s (not 2 s)
-  before: +10M passive_base_s1, +5M passive_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 1
-  walk_checks: 1000000
-- name: active_curriculum_anneal_redraw4_s2
-  env: ASMP-Go1-Active-v0
-  partner: passive_curriculum_anneal_redraw4_s2
-  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s2/ppo/ASMP-Go1-Active-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-3.0
-  - friction_redraw_s:4.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  params: *est128
-  what: the queue's active_curriculum_s2, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 4 s (not 2 s)
-  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 2
-  walk_checks: 1000000
-- name: passive_curriculum_anneal_redraw4_s2
-  env: ASMP-Go1-Passive-v0
-  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s2/ppo/ASMP-Go1-Passive-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - friction_redraw_s:4.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  params: *est128
-  what: the queue's passive_curriculum_s2, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 4 s (not 2 s)
-  before: +10M passive_base_s2, +5M passive_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 2
+  what: the queue's passive_curriculum_s{seed}, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 4 s (not 2 s)
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   walk_checks: 1000000
 # Redraw intervals drawn per robot from U(2, 8) s in the last annealed stage: the 2 s redraws serve
 # re-sensing, longer ones the grid (4 s: own / refit 1.57x, re-sensing 0.283 on seed 0; 2 s: 2.37x, 0.259).
@@ -1945,10 +1477,11 @@ trials:
   seed: 0
   walk_checks: 1000000
 # Between the 2 s and the 4 s stage on seed 0 (on-policy ratio 0.34x / 0.55x, own / refit 2.37x / 1.57x): 3 s.
-- name: active_curriculum_anneal_redraw3_s0
+- name: active_curriculum_anneal_redraw3_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-Active-v0
-  partner: passive_curriculum_anneal_redraw3_s0
-  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s0/ppo/ASMP-Go1-Active-v0_1
+  partner: passive_curriculum_anneal_redraw3_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s{seed}/ppo/ASMP-Go1-Active-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
@@ -1965,13 +1498,13 @@ trials:
   - tile_rows:4
   - tile_cols:4
   params: *est128
-  what: the queue's active_curriculum_s0, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 3 s (not 2 s)
-  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 0
+  what: the queue's active_curriculum_s{seed}, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 3 s (not 2 s)
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   walk_checks: 1000000
-- name: passive_curriculum_anneal_redraw3_s0
+- name: passive_curriculum_anneal_redraw3_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-Passive-v0
-  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s0/ppo/ASMP-Go1-Passive-v0_1
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s{seed}/ppo/ASMP-Go1-Passive-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
@@ -1987,71 +1520,17 @@ trials:
   - tile_rows:4
   - tile_cols:4
   params: *est128
-  what: the queue's passive_curriculum_s0, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 3 s (not 2 s)
-  before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 0
-  walk_checks: 1000000
-- name: active_curriculum_anneal_redraw3_s1
-  env: ASMP-Go1-Active-v0
-  partner: passive_curriculum_anneal_redraw3_s1
-  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s1/ppo/ASMP-Go1-Active-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *redraw3_active_kwargs
-  params: *est128
-  what: the queue's active_curriculum_s1, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 3 s (not 2 s)
-  before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 1
-  walk_checks: 1000000
-- name: passive_curriculum_anneal_redraw3_s1
-  env: ASMP-Go1-Passive-v0
-  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s1/ppo/ASMP-Go1-Passive-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *redraw3_kwargs
-  params: *est128
-  what: the queue's passive_curriculum_s1, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 3 s (not 2 s)
-  before: +10M passive_base_s1, +5M passive_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 1
-  walk_checks: 1000000
-- name: active_curriculum_anneal_redraw3_s2
-  env: ASMP-Go1-Active-v0
-  partner: passive_curriculum_anneal_redraw3_s2
-  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s2/ppo/ASMP-Go1-Active-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *redraw3_active_kwargs
-  params: *est128
-  what: the queue's active_curriculum_s2, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 3 s (not 2 s)
-  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 2
-  walk_checks: 1000000
-- name: passive_curriculum_anneal_redraw3_s2
-  env: ASMP-Go1-Passive-v0
-  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s2/ppo/ASMP-Go1-Passive-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *redraw3_kwargs
-  params: *est128
-  what: the queue's passive_curriculum_s2, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 3 s (not 2 s)
-  before: +10M passive_base_s2, +5M passive_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 2
+  what: the queue's passive_curriculum_s{seed}, then its curriculum_anneal stage (128 estimator steps) with mu redrawn every 3 s (not 2 s)
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   walk_checks: 1000000
 # The queue's last stage (mu redrawn every 2 s) with the estimator trained only on pairs whose 30-step
 # history felt one mu and one roughness (settle_steps 30): a refit on that stage's world lost 0.046 -> 0.074
 # on the grid by the redraws, the straddling histories' labels shrinking every estimate to the mean.
-- name: active_curriculum_anneal_settle_s0
+- name: active_curriculum_anneal_settle_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-Active-v0
-  partner: passive_curriculum_anneal_settle_s0
-  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s0/ppo/ASMP-Go1-Active-v0_1
+  partner: passive_curriculum_anneal_settle_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s{seed}/ppo/ASMP-Go1-Active-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
@@ -2059,161 +1538,118 @@ trials:
   env_kwargs: *detfit_active_kwargs
   params: &est128_settle
   - 'callback:[{''asmp_envs.estimation.training.EstimatorCallback'': {''updates_per_rollout'': 128, ''batch_size'': 1024, ''replay_rollouts'': 4, ''heldout_every'': 8, ''settle_steps'': 30}}]'
-  what: the queue's active_curriculum_s0, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
-  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 0
+  what: the queue's active_curriculum_s{seed}, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   walk_checks: 1000000
-- name: passive_curriculum_anneal_settle_s0
+- name: passive_curriculum_anneal_settle_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-Passive-v0
-  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s0/ppo/ASMP-Go1-Passive-v0_1
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s{seed}/ppo/ASMP-Go1-Passive-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_kwargs
   params: *est128_settle
-  what: the queue's passive_curriculum_s0, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
-  before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 0
-  walk_checks: 1000000
-- name: active_curriculum_anneal_settle_s1
-  env: ASMP-Go1-Active-v0
-  partner: passive_curriculum_anneal_settle_s1
-  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s1/ppo/ASMP-Go1-Active-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *detfit_active_kwargs
-  params: *est128_settle
-  what: the queue's active_curriculum_s1, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
-  before: +10M passive_base_s1, +5M active_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 1
-  walk_checks: 1000000
-- name: passive_curriculum_anneal_settle_s1
-  env: ASMP-Go1-Passive-v0
-  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s1/ppo/ASMP-Go1-Passive-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *detfit_kwargs
-  params: *est128_settle
-  what: the queue's passive_curriculum_s1, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
-  before: +10M passive_base_s1, +5M passive_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 1
-  walk_checks: 1000000
-- name: active_curriculum_anneal_settle_s2
-  env: ASMP-Go1-Active-v0
-  partner: passive_curriculum_anneal_settle_s2
-  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s2/ppo/ASMP-Go1-Active-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *detfit_active_kwargs
-  params: *est128_settle
-  what: the queue's active_curriculum_s2, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
-  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 2
-  walk_checks: 1000000
-- name: passive_curriculum_anneal_settle_s2
-  env: ASMP-Go1-Passive-v0
-  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s2/ppo/ASMP-Go1-Passive-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *detfit_kwargs
-  params: *est128_settle
-  what: the queue's passive_curriculum_s2, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
-  before: +10M passive_base_s2, +5M passive_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 2
+  what: the queue's passive_curriculum_s{seed}, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   walk_checks: 1000000
 # The roughness-rewarded variants through the settled-history stage, against the same seed's settled Passive-SE.
-- name: active_roughness_curriculum_anneal_settle_s0
+- name: active_roughness_curriculum_anneal_settle_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-ActiveRoughness-v0
-  partner: passive_curriculum_anneal_settle_s0
-  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_curriculum_s0/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  partner: passive_curriculum_anneal_settle_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_curriculum_s{seed}/ppo/ASMP-Go1-ActiveRoughness-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_active_kwargs
   params: *est128_settle
-  what: the queue's active_roughness_curriculum_s0, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
-  before: +10M passive_base_s0, +5M active_roughness_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 0
+  what: the queue's active_roughness_curriculum_s{seed}, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
+  before: +10M passive_base_s{seed}, +5M active_roughness_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   walk_checks: 1000000
-- name: active_roughness_curriculum_anneal_settle_s1
-  env: ASMP-Go1-ActiveRoughness-v0
-  partner: passive_curriculum_anneal_settle_s1
-  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_curriculum_s1/ppo/ASMP-Go1-ActiveRoughness-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *detfit_active_kwargs
-  params: *est128_settle
-  what: the queue's active_roughness_curriculum_s1, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
-  before: +10M passive_base_s1, +5M active_roughness_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 1
-  walk_checks: 1000000
-- name: active_roughness_curriculum_anneal_settle_s2
-  env: ASMP-Go1-ActiveRoughness-v0
-  partner: passive_curriculum_anneal_settle_s2
-  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_curriculum_s2/ppo/ASMP-Go1-ActiveRoughness-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *detfit_active_kwargs
-  params: *est128_settle
-  what: the queue's active_roughness_curriculum_s2, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
-  before: +10M passive_base_s2, +5M active_roughness_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 2
-  walk_checks: 1000000
-- name: active_joint_curriculum_anneal_settle_s0
+- name: active_joint_curriculum_anneal_settle_s{seed}
+  seeds: [0, 1, 2]
   env: ASMP-Go1-ActiveJoint-v0
-  partner: passive_curriculum_anneal_settle_s0
-  warm_start: benchmarks/results/asmp/paper/runs/active_joint_curriculum_s0/ppo/ASMP-Go1-ActiveJoint-v0_1
+  partner: passive_curriculum_anneal_settle_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_joint_curriculum_s{seed}/ppo/ASMP-Go1-ActiveJoint-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_active_kwargs
   params: *est128_settle
-  what: the queue's active_joint_curriculum_s0, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
-  before: +10M passive_base_s0, +5M active_joint_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 0
+  what: the queue's active_joint_curriculum_s{seed}, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
+  before: +10M passive_base_s{seed}, +5M active_joint_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   walk_checks: 1000000
-- name: active_joint_curriculum_anneal_settle_s1
-  env: ASMP-Go1-ActiveJoint-v0
-  partner: passive_curriculum_anneal_settle_s1
-  warm_start: benchmarks/results/asmp/paper/runs/active_joint_curriculum_s1/ppo/ASMP-Go1-ActiveJoint-v0_1
-  steps: 1000000
-  stage: estimator
-  deterministic_rollouts: true
-  estimator_lr_schedule: linear
-  env_kwargs: *detfit_active_kwargs
-  params: *est128_settle
-  what: the queue's active_joint_curriculum_s1, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
-  before: +10M passive_base_s1, +5M active_joint_s1, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 1
+# A rougher terrain curriculum against the falls (goal 2). Active-SE's falls on μ ≥ 0.5 are trips on the 4 cm
+# world at μ ≥ 1.75, and reading the true parameters in place of its estimate does not save them
+# (paper/falls_true_estimate/): they are its gait's. The queue's curriculum stage tops out at 4 cm, the
+# roughest world scored, so a promoted robot past it goes back to a random level; legged_gym trains on
+# terrain harder than it deploys on. The queue's curriculum stage (3M steps, both partners, from the queue's
+# anneal runs) with levels up to 6 cm (1-6 cm and flat: seven bands), then the queue's curriculum_anneal
+# stage (128 estimator steps per rollout, the 0-4 cm levels of the 8 m tiles as before).
+- name: passive_curriculum_rough6_s{seed}
+  seeds: [0, 2, 1]
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_anneal_s{seed}/ppo/ASMP-Go1-Passive-v0_1
+  steps: 3000000
+  stage: policy
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - terrain_curriculum:True
+  - roughness_levels:[0.01,0.02,0.03,0.04,0.05,0.06]
+  what: the paper queue's passive_anneal_s{seed}, then its curriculum stage (3M steps) with roughness levels up to 6 cm (not 4)
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal
   walk_checks: 1000000
-- name: active_joint_curriculum_anneal_settle_s2
-  env: ASMP-Go1-ActiveJoint-v0
-  partner: passive_curriculum_anneal_settle_s2
-  warm_start: benchmarks/results/asmp/paper/runs/active_joint_curriculum_s2/ppo/ASMP-Go1-ActiveJoint-v0_1
+- name: passive_curriculum_rough6_anneal_s{seed}
+  seeds: [0, 2, 1]
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/recipe/runs/passive_curriculum_rough6_s{seed}/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_kwargs
+  params: *est128
+  what: passive_curriculum_rough6_s{seed}, then the queue's curriculum_anneal stage (128 estimator steps per rollout)
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (roughness to 6 cm)
+  walk_checks: 1000000
+- name: active_curriculum_rough6_s{seed}
+  seeds: [0, 2, 1]
+  env: ASMP-Go1-Active-v0
+  partner: passive_curriculum_rough6_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_anneal_s{seed}/ppo/ASMP-Go1-Active-v0_1
+  steps: 3000000
+  stage: policy
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - terrain_curriculum:True
+  - roughness_levels:[0.01,0.02,0.03,0.04,0.05,0.06]
+  what: the paper queue's active_anneal_s{seed}, then its curriculum stage (3M steps) with roughness levels up to 6 cm (not 4)
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal
+  walk_checks: 1000000
+- name: active_curriculum_rough6_anneal_s{seed}
+  seeds: [0, 2, 1]
+  env: ASMP-Go1-Active-v0
+  partner: passive_curriculum_rough6_anneal_s{seed}
+  warm_start: benchmarks/results/asmp/recipe/runs/active_curriculum_rough6_s{seed}/ppo/ASMP-Go1-Active-v0_1
   steps: 1000000
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   env_kwargs: *detfit_active_kwargs
-  params: *est128_settle
-  what: the queue's active_joint_curriculum_s2, then its curriculum_anneal stage (128 estimator steps) trained only on settled histories (settle_steps 30)
-  before: +10M passive_base_s2, +5M active_joint_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
-  seed: 2
+  params: *est128
+  what: active_curriculum_rough6_s{seed}, then the queue's curriculum_anneal stage (128 estimator steps per rollout)
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (roughness to 6 cm)
   walk_checks: 1000000
 # A stronger roughness reward for Active-Roughness (goal 3: its own roughness loss <= 0.8x Passive-SE's on the
 # mean of three seeds; the queue's last stage gives 0.99x / 1.82x / 0.98x, its refits 0.75-1.03x: the
