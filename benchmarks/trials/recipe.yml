@@ -1651,6 +1651,36 @@ trials:
   what: active_curriculum_rough6_s{seed}, then the queue's curriculum_anneal stage (128 estimator steps per rollout)
   before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (roughness to 6 cm)
   walk_checks: 1000000
+# The settled-history stage for 2M steps (goal 1 on seed 0, goal 3): at 1M steps Active-SE's own friction loss
+# is 1.66x its refit (Passive-SE's 1.28x) and seed 0's ratio 0.54x; whether twice the steps, the step size
+# annealed over all of them, bring Active-SE nearer its refit than its partner gains.
+- name: active_curriculum_anneal_settle2m_s{seed}
+  seeds: [0]
+  env: ASMP-Go1-Active-v0
+  partner: passive_curriculum_anneal_settle2m_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s{seed}/ppo/ASMP-Go1-Active-v0_1
+  steps: 2000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  params: *est128_settle
+  what: the queue's active_curriculum_s{seed}, then its curriculum_anneal stage (128 estimator steps, settle_steps 30) for 2M steps (not 1M)
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  walk_checks: 1000000
+- name: passive_curriculum_anneal_settle2m_s{seed}
+  seeds: [0]
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s{seed}/ppo/ASMP-Go1-Passive-v0_1
+  steps: 2000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_kwargs
+  params: *est128_settle
+  what: the queue's passive_curriculum_s{seed}, then its curriculum_anneal stage (128 estimator steps, settle_steps 30) for 2M steps (not 1M)
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  walk_checks: 1000000
 # A stronger roughness reward for Active-Roughness (goal 3: its own roughness loss <= 0.8x Passive-SE's on the
 # mean of three seeds; the queue's last stage gives 0.99x / 1.82x / 0.98x, its refits 0.75-1.03x: the
 # behaviour carries no more roughness than Passive-SE's). The queue's curriculum stage at estimation weight
