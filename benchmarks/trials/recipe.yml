@@ -1655,7 +1655,7 @@ trials:
 # is 1.66x its refit (Passive-SE's 1.28x) and seed 0's ratio 0.54x; whether twice the steps, the step size
 # annealed over all of them, bring Active-SE nearer its refit than its partner gains.
 - name: active_curriculum_anneal_settle2m_s{seed}
-  seeds: [0, 2]
+  seeds: [0, 2, 1]
   env: ASMP-Go1-Active-v0
   partner: passive_curriculum_anneal_settle2m_s{seed}
   warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s{seed}/ppo/ASMP-Go1-Active-v0_1
@@ -1669,7 +1669,7 @@ trials:
   before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
   walk_checks: 1000000
 - name: passive_curriculum_anneal_settle2m_s{seed}
-  seeds: [0, 2]
+  seeds: [0, 2, 1]
   env: ASMP-Go1-Passive-v0
   warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s{seed}/ppo/ASMP-Go1-Passive-v0_1
   steps: 2000000
