@@ -15,17 +15,18 @@ def test_queue_files_load_and_every_trial_names_a_known_partner():
         assert t.command()[:4] == ["-m", "zoo.train", "--algo", "ppo"]
 
 
+def _refused(path, text: str, message: str) -> None:
+    """load_trials refuses the queue file ``text`` with an error matching ``message``."""
+    path.write_text(text)
+    with pytest.raises(ValueError, match=message):
+        load_trials(path)
+
+
 def test_bad_queue_files_say_what_is_wrong(tmp_path):
     path = tmp_path / "q.yml"
-    path.write_text("trials: [{name: a, env: ASMP-Go1-Passive-v0, colour: red}]\n")
-    with pytest.raises(ValueError, match="unknown keys \\['colour'\\]"):
-        load_trials(path)
-    path.write_text("trials: [{name: a, env: E}, {name: a, env: E}]\n")
-    with pytest.raises(ValueError, match="defined twice"):
-        load_trials(path)
-    path.write_text("runs: []\n")
-    with pytest.raises(ValueError, match="list under 'trials'"):
-        load_trials(path)
+    _refused(path, "trials: [{name: a, env: ASMP-Go1-Passive-v0, colour: red}]\n", "unknown keys \\['colour'\\]")
+    _refused(path, "trials: [{name: a, env: E}, {name: a, env: E}]\n", "defined twice")
+    _refused(path, "runs: []\n", "list under 'trials'")
 
 
 def test_a_trial_with_seeds_is_one_trial_per_seed_with_its_seed_in_every_string(tmp_path):
@@ -52,18 +53,10 @@ def test_a_trial_with_seeds_is_one_trial_per_seed_with_its_seed_in_every_string(
         ("seeds: []", "non-empty list of integers"),
         ("seeds: [0, '1']", "non-empty list of integers"),
     ]:
-        path.write_text(f"trials:\n- name: t_s{{seed}}\n  env: E\n  {bad}\n")
-        with pytest.raises(ValueError, match=message):
-            load_trials(path)
-    path.write_text("trials:\n- name: t_s0\n  env: E\n  seeds: [0, 1]\n")
-    with pytest.raises(ValueError, match="needs \\{seed\\} in its name"):
-        load_trials(path)
-    path.write_text("trials:\n- name: t_s{seed}\n  env: E\n  seeds: [0, 0]\n")
-    with pytest.raises(ValueError, match="defined twice"):
-        load_trials(path)
-    path.write_text("trials:\n- just a name\n")
-    with pytest.raises(ValueError, match="a trial is a mapping"):
-        load_trials(path)
+        _refused(path, f"trials:\n- name: t_s{{seed}}\n  env: E\n  {bad}\n", message)
+    _refused(path, "trials:\n- name: t_s0\n  env: E\n  seeds: [0, 1]\n", "needs \\{seed\\} in its name")
+    _refused(path, "trials:\n- name: t_s{seed}\n  env: E\n  seeds: [0, 0]\n", "defined twice")
+    _refused(path, "trials:\n- just a name\n", "a trial is a mapping")
 
 
 def test_a_chain_of_stages_resolves_to_the_runs_it_starts_from(tmp_path):
