@@ -258,3 +258,34 @@ def test_recipe_run_trains_scores_and_keeps_a_trial_from_its_kept_source_and_ski
     asmp_recipe.main(["run", "first", "second"])
     start = experiments.shown_path(first)  # the kept folder, not the log folder that is gone
     assert calls == [("train", "second", start), ("evaluate", "second", start), ("keep", "second", start)]
+
+
+def _run_named(arg: str) -> str:
+    """The trial a warm start names: a kept folder (``.../runs/<name>/ppo/<env>_1``, through the queue's link
+    to a recipe trial) or a log folder (``logs/<queue>/<name>/ppo/<env>_1``)."""
+    path = ROOT / arg
+    return (path.resolve() if path.exists() else path).parents[1].name
+
+
+def test_every_queue_run_linked_to_a_recipe_trial_ran_the_queues_command_but_for_its_log_folder():
+    # benchmarks/trials/paper.yml links some of the queue's kept runs to recipe trials that trained them: that
+    # is honest only while the trial's recorded command is the one the queue would run now
+    runs = asmp_paper.plan()
+    by_name = {t.name: t for t in runs}
+    recipe_log = experiments.trials_log(asmp_recipe.OUT)
+    linked = sorted(p for p in (asmp_paper.OUT / "runs").iterdir() if p.is_symlink())
+    assert linked, "the queue links no recipe trial: this test checks nothing"
+
+    def comparable(command: list[str]) -> list[str]:
+        args = list(command)
+        i = args.index("-f")
+        del args[i : i + 2]
+        i = args.index("--warm-start")
+        args[i + 1] = _run_named(args[i + 1])
+        return args
+
+    for link in linked:
+        trial = link.resolve().name
+        assert trial in recipe_log, f"{link.name} links {trial}, which recipe/trials.json does not record"
+        queue = ["python", *experiments.resolved(by_name[link.name], runs).command()]
+        assert comparable(shlex.split(recipe_log[trial]["command"])) == comparable(queue), link.name

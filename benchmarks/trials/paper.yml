@@ -31,8 +31,15 @@
 # stage only): recipe trials *_curriculum_anneal_est4x_s{0,1,2} from the queue's curriculum runs took
 # Active-SE's own roughness loss 0.159 -> 0.114 / 0.181 -> 0.149 / 0.203 -> 0.115 (friction 0.069 -> 0.069 /
 # 0.060 -> 0.057 / 0.052 -> 0.049); a 1M-step stage at 32 takes ~1500 steps of 1024 samples where the refit
-# that scores it takes ~9750. Active-SE's and Passive-SE's curriculum_anneal runs of every seed are those
-# trials, linked in runs/ (the same zoo.train commands but for the log folder).
+# that scores it takes ~9750 (those trials were the queue's last stage until the settled one below).
+# The last stage fits the estimator only on settled histories (settle_steps 30: a pair whose μ or roughness
+# changed within its 30-step history is left out; about 30 % of the pairs at a 2 s redraw period, labelled
+# with the new μ while they look like the old one, pull every estimate towards the mean) and runs 2M env
+# steps, not 1M: recipe trials *_curriculum_anneal_settle_s{0,1,2} (1M) took Active-SE's own friction loss
+# ÷ its refit's 2.37 / 2.32 / 3.13 -> 1.66 / 1.63 / 1.59, and *_curriculum_anneal_settle2m_s{0,2} (2M)
+# took seed 0's on-policy ratio to its partner 0.54x -> 0.45x. Active-SE's and Passive-SE's curriculum_anneal
+# runs of every seed are the settle2m trials, linked in runs/ (the same zoo.train commands but for the log
+# folder); Active-Roughness's and Active-Joint's were trained by this queue.
 logs: logs/paper
 out: benchmarks/results/asmp/paper
 agents: trained_agents
@@ -63,9 +70,9 @@ stages:                                         # tag, zoo.train --stage, env st
   - {tag: curriculum, stage: policy, steps: 3000000, scored: false, env_kwargs: ["terrain_curriculum:True"],
      drop_env_kwargs: [command_vx_range, command_vy_range, command_yaw_range, tile_size, tile_rows, tile_cols]}
   # (128 estimator steps per rollout, not the config's 32: see the comment at the top)
-  - {tag: curriculum_anneal, stage: estimator, steps: 1000000, deterministic_rollouts: true,
+  - {tag: curriculum_anneal, stage: estimator, steps: 2000000, deterministic_rollouts: true,
      estimator_lr_schedule: linear, env_kwargs: *straight_8m, drop_env_kwargs: [terrain_curriculum],
-     params: ["callback:[{'asmp_envs.estimation.training.EstimatorCallback': {'updates_per_rollout': 128, 'batch_size': 1024, 'replay_rollouts': 4, 'heldout_every': 8}}]"]}
+     params: ["callback:[{'asmp_envs.estimation.training.EstimatorCallback': {'updates_per_rollout': 128, 'batch_size': 1024, 'replay_rollouts': 4, 'heldout_every': 8, 'settle_steps': 30}}]"]}
 staged: [passive, active, active_roughness, active_joint]
 stage_scored_seeds: []     # seeds whose intermediate stage is scored too; walk checks measure it on every seed
 main_loss: {active_roughness: roughness_loss}  # the loss a variant is meant to improve (the median seed's)
