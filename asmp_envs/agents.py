@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import copy
 import dataclasses
+import hashlib
 import json
 import re
 from dataclasses import dataclass, field
@@ -204,13 +205,28 @@ def load_agent(run_dir: str | Path, which: str = "final", device: str = "cpu") -
     estimation = estimator = None
     if est_kwargs:
         estimation = EstimationConfig.from_kwargs(est_kwargs)
-        est_path = estimator_checkpoint_for(model_path)
-        if not est_path.is_file():
-            est_path = run_dir / "estimator.pt"
         estimator, _ = estimator_from_checkpoint(
-            est_path, estimation.variant, estimation.targets, estimation.history_length
+            estimator_path(run_dir, model_path), estimation.variant, estimation.targets, estimation.history_length
         )
     return Agent(env_id, algo, model, model_path, obs_rms, clip_obs, estimation, estimator, task_kwargs)
+
+
+def estimator_path(run_dir: Path, model_path: Path) -> Path:
+    """The estimator saved with a model: a checkpoint's own, else the run's final one."""
+    path = estimator_checkpoint_for(model_path)
+    return path if path.is_file() else run_dir / "estimator.pt"
+
+
+def weights_sha256(run_dir: str | Path, which: str = "final") -> str:
+    """One digest of what ``load_agent(run_dir, which)`` loads that training changes: the model, its
+    normalisation and its estimator. An estimator stage retrained into the same folder changes it."""
+    run_dir = Path(run_dir)
+    model_path = find_model(run_dir, run_dir.name.rsplit("_", 1)[0], which)
+    digest = hashlib.sha256()
+    for path in (model_path, normalization_path(run_dir, model_path), estimator_path(run_dir, model_path)):
+        digest.update(path.name.encode())
+        digest.update(path.read_bytes() if path.is_file() else b"")
+    return digest.hexdigest()
 
 
 def predict(agent: Agent, obs: Any) -> np.ndarray:

@@ -2,6 +2,7 @@
 
 import json
 import os
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -10,6 +11,8 @@ import numpy as np
 import pytest
 import torch
 
+from asmp_envs.agents import weights_sha256
+from asmp_envs.estimation.estimator import load_checkpoint
 from tests.conftest import ROOT, TINY, TINY_KWARGS, run, subprocess_env, tiny_hook
 
 
@@ -291,6 +294,17 @@ def test_evaluate_estimation_cli_writes_results_ratios_and_figures(active_run, t
     run([str(active_run), "--labels", "a", *grid, "--out", str(one), "--no-summary"], tmp_path,
         module="zoo.evaluate_estimation")  # fmt: skip
     assert sorted(p.name for p in one.iterdir()) == ["a.json"]
+    # the same folder trained again (a stage rerun into its log folder) is scored again, not reused
+    retrained = tmp_path / "retrained" / "ppo" / active_run.name
+    shutil.copytree(active_run, retrained)
+    again = [str(retrained), "--labels", "r", *grid, "--out", str(tmp_path / "re"), "--no-summary"]
+    run(again, tmp_path, module="zoo.evaluate_estimation")
+    assert "reusing" in run(again, tmp_path, module="zoo.evaluate_estimation").stdout
+    ckpt = load_checkpoint(retrained / "estimator.pt")
+    torch.save(dict(ckpt, optimizer=None), retrained / "estimator.pt")  # another estimator, as a stage leaves
+    proc = run(again, tmp_path, module="zoo.evaluate_estimation")
+    assert "reusing" not in proc.stdout and "evaluating" in proc.stdout
+    assert json.loads((tmp_path / "re" / "r.json").read_text())["weights_sha256"] == weights_sha256(retrained)
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     bad = subprocess.run(
         [sys.executable, "-m", "zoo.evaluate_estimation", str(active_run), "--frictions", "0.5", "12"],

@@ -32,7 +32,7 @@ def _fmt(x) -> str:
 
 
 def main(argv: list[str] | None = None) -> dict:
-    from asmp_envs.agents import load_agent
+    from asmp_envs.agents import load_agent, weights_sha256
 
     p = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     p.add_argument("runs", type=Path, nargs="+")
@@ -78,11 +78,14 @@ def main(argv: list[str] | None = None) -> dict:
     results = {}
     for label, run_dir in zip(labels, args.runs, strict=True):
         path = args.out / f"{label}.json"
+        weights = weights_sha256(run_dir, args.model)
         if path.is_file() and not args.force:
             cached = json.loads(path.read_text())
             same_grid = cached.get("grid") == json.loads(json.dumps(grid.to_dict()))
             complete = "refit_continuous" in cached or not args.continuous_refit
-            if same_grid and complete and cached.get("run") == shown_path(run_dir):
+            # the same folder retrained (a stage run again into its log folder) is not the same agent
+            same_agent = cached.get("run") == shown_path(run_dir) and cached.get("weights_sha256") == weights
+            if same_grid and complete and same_agent:
                 print(f"{label}: reusing {path}")
                 results[label] = cached
                 continue
@@ -91,6 +94,7 @@ def main(argv: list[str] | None = None) -> dict:
         refit_kwargs = {"stride": args.refit_stride, "max_epochs": args.refit_max_epochs, "seed": args.refit_seed}
         r = evaluate_agent(agent, grid, refit_kwargs, continuous_refit=args.continuous_refit)
         r.update(run=shown_path(run_dir), model=shown_path(agent.model_path), env_id=agent.env_id, label=label)
+        r["weights_sha256"] = weights
         path.write_text(json.dumps(r, indent=1, default=float) + "\n")
         results[label] = r
     if args.no_summary:
