@@ -38,6 +38,7 @@
           batch_size: 1024
           heldout_every: 8
           replay_rollouts: 4
+          settle_steps: 30
           updates_per_rollout: 128
   - - log_folder
     - logs/paper/active_joint_curriculum_anneal_s0
@@ -54,7 +55,7 @@
   - - n_startup_trials
     - 10
   - - n_timesteps
-    - 1000000
+    - 2000000
   - - n_trials
     - 500
   - - no_optim_plots

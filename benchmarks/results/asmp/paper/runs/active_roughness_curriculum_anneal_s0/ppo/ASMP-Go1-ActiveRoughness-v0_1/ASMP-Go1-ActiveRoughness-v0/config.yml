@@ -6,6 +6,7 @@
           batch_size: 1024
           heldout_every: 8
           replay_rollouts: 4
+          settle_steps: 30
           updates_per_rollout: 128
   - - clip_range
     - 0.2
