@@ -78,13 +78,13 @@ def main(argv: list[str] | None = None) -> dict:
     results = {}
     for label, run_dir in zip(labels, args.runs, strict=True):
         path = args.out / f"{label}.json"
-        weights = weights_sha256(run_dir, args.model)
         if path.is_file() and not args.force:
             cached = json.loads(path.read_text())
             same_grid = cached.get("grid") == json.loads(json.dumps(grid.to_dict()))
             complete = "refit_continuous" in cached or not args.continuous_refit
             # the same folder retrained (a stage run again into its log folder) is not the same agent
-            same_agent = cached.get("run") == shown_path(run_dir) and cached.get("weights_sha256") == weights
+            same_run = cached.get("run") == shown_path(run_dir) and run_dir.is_dir()
+            same_agent = same_run and cached.get("weights_sha256") == weights_sha256(run_dir, args.model)
             if same_grid and complete and same_agent:
                 print(f"{label}: reusing {path}")
                 results[label] = cached
@@ -94,7 +94,7 @@ def main(argv: list[str] | None = None) -> dict:
         refit_kwargs = {"stride": args.refit_stride, "max_epochs": args.refit_max_epochs, "seed": args.refit_seed}
         r = evaluate_agent(agent, grid, refit_kwargs, continuous_refit=args.continuous_refit)
         r.update(run=shown_path(run_dir), model=shown_path(agent.model_path), env_id=agent.env_id, label=label)
-        r["weights_sha256"] = weights
+        r["weights_sha256"] = weights_sha256(run_dir, args.model)
         path.write_text(json.dumps(r, indent=1, default=float) + "\n")
         results[label] = r
     if args.no_summary:
