@@ -166,12 +166,17 @@ def find_model(run_dir: Path, env_id: str, which: str = "final") -> Path:
     return path
 
 
+def run_env_id(run_dir: Path) -> str:
+    """The env id an rl-zoo3 run folder (``<algo>/<env id>_<N>``) belongs to."""
+    return run_dir.name.rsplit("_", 1)[0]
+
+
 def normalization_path(run_dir: Path, model_path: Path) -> Path:
     """The ``VecNormalize`` statistics saved with a model: a checkpoint's own, else the run's final ones."""
     m = re.match(r"rl_model_(\d+)_steps$", model_path.stem)
     if m:
         return run_dir / f"rl_model_vecnormalize_{m.group(1)}_steps.pkl"
-    return run_dir / run_dir.name.rsplit("_", 1)[0] / "vecnormalize.pkl"
+    return run_dir / run_env_id(run_dir) / "vecnormalize.pkl"
 
 
 def load_agent(run_dir: str | Path, which: str = "final", device: str = "cpu") -> Agent:
@@ -179,7 +184,7 @@ def load_agent(run_dir: str | Path, which: str = "final", device: str = "cpu") -
     run_dir = Path(run_dir)
     if not run_dir.is_dir():
         raise FileNotFoundError(f"run folder {run_dir} does not exist")
-    env_id = run_dir.name.rsplit("_", 1)[0]
+    env_id = run_env_id(run_dir)
     algo = run_dir.parent.name
     if env_id not in gym.registry:
         raise ValueError(f"{run_dir} is not a run of a registered env (got {env_id!r})")
@@ -221,7 +226,7 @@ def weights_sha256(run_dir: str | Path, which: str = "final") -> str:
     """One digest of what ``load_agent(run_dir, which)`` loads that training changes: the model, its
     normalisation and its estimator. An estimator stage retrained into the same folder changes it."""
     run_dir = Path(run_dir)
-    model_path = find_model(run_dir, run_dir.name.rsplit("_", 1)[0], which)
+    model_path = find_model(run_dir, run_env_id(run_dir), which)
     digest = hashlib.sha256()
     for path in (model_path, normalization_path(run_dir, model_path), estimator_path(run_dir, model_path)):
         digest.update(path.name.encode())
