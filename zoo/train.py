@@ -40,6 +40,7 @@ import gymnasium as gym
 import rl_zoo3.train
 
 import asmp_envs  # noqa: F401  (registers the ids)
+from asmp_envs.agents import run_env_id
 from asmp_envs.checkpoints import latest_checkpoint
 from asmp_envs.estimation.training import ESTIMATOR_LR_SCHEDULES
 from zoo.exp_manager import STAGES, ASMPExperimentManager
@@ -80,9 +81,9 @@ def _remove(argv: list[str], flag: str) -> None:
     del argv[i : i + (1 if "=" in argv[i] else 2)]
 
 
-def run_env_id(run_dir: Path) -> str | None:
-    """The env id of an rl-zoo3 run folder ``<env>_<N>``, or None if the name is not one."""
-    name = run_dir.name.rsplit("_", 1)[0]
+def registered_run_env_id(run_dir: Path) -> str | None:
+    """The env id of an rl-zoo3 run folder ``<env>_<N>``, or None if it is not a registered id."""
+    name = run_env_id(run_dir)
     return name if name in gym.registry else None
 
 
@@ -98,7 +99,7 @@ def build_argv(argv: list[str]) -> list[str]:
             raise SystemExit(f"--resume: no rl_model_<N>_steps.zip in {run_dir}")
         argv += ["-i", str(ckpt)]
         if not _has(argv, "--env"):
-            argv += ["--env", run_dir.name.rsplit("_", 1)[0]]
+            argv += ["--env", run_env_id(run_dir)]
         if not _has(argv, "--algo"):
             argv += ["--algo", run_dir.parent.name]
         print(f"Resuming from {ckpt}")
@@ -147,7 +148,7 @@ def build_argv(argv: list[str]) -> list[str]:
         argv += ["--env", DEFAULT_ENV]
     trained = _value(argv, "-i", "--trained-agent")
     if trained is not None:
-        source_env = run_env_id(Path(trained).parent)
+        source_env = registered_run_env_id(Path(trained).parent)
         env = _value(argv, "--env")
         if source_env is not None and source_env != env:
             raise SystemExit(
