@@ -1727,3 +1727,66 @@ trials:
   before: +10M passive_base_s0, +5M active_roughness_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (weight −10)
   seed: 0
   walk_checks: 1000000
+# Goal 3 (Active-Roughness's own roughness loss <= 0.8x Passive-SE's, mean of three seeds): in the queue's
+# last stage Active-Roughness's own roughness loss is 1.83x / 1.28x / 1.16x its refit's while Passive-SE's is
+# 0.94x / 0.92x / 1.08x, and going from 1M to 2M steps of that stage took it 0.138 -> 0.061 / 0.112 -> 0.081
+# / 0.136 -> 0.052 (Passive-SE 0.067 -> 0.053 / 0.085 -> 0.058 / 0.074 -> 0.066): its estimator may still be
+# catching up. 2M steps more of the same stage from the queue's last runs, the step size annealed again,
+# both partners alike.
+- name: passive_curriculum_anneal_more2m_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_anneal_s{seed}/ppo/ASMP-Go1-Passive-v0_1
+  steps: 2000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_kwargs
+  params: *est128_settle
+  what: the queue's passive_curriculum_anneal_s{seed} (2M settled), then the same stage for 2M steps more, its step size annealed again
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
+- name: active_roughness_curriculum_anneal_more2m_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_curriculum_anneal_more2m_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_curriculum_anneal_s{seed}/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 2000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  params: *est128_settle
+  what: the queue's active_roughness_curriculum_anneal_s{seed} (2M settled), then the same stage for 2M steps more, its step size annealed again
+  before: +10M passive_base_s{seed}, +5M active_roughness_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
+# The same 2M steps more for Active-SE and Active-Joint (their partner the Passive-SE above), so that all four
+# staged variants are staged alike.
+- name: active_curriculum_anneal_more2m_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-Active-v0
+  partner: passive_curriculum_anneal_more2m_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_anneal_s{seed}/ppo/ASMP-Go1-Active-v0_1
+  steps: 2000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  params: *est128_settle
+  what: the queue's active_curriculum_anneal_s{seed} (2M settled), then the same stage for 2M steps more, its step size annealed again
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
+- name: active_joint_curriculum_anneal_more2m_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-ActiveJoint-v0
+  partner: passive_curriculum_anneal_more2m_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_joint_curriculum_anneal_s{seed}/ppo/ASMP-Go1-ActiveJoint-v0_1
+  steps: 2000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *detfit_active_kwargs
+  params: *est128_settle
+  what: the queue's active_joint_curriculum_anneal_s{seed} (2M settled), then the same stage for 2M steps more, its step size annealed again
+  before: +10M passive_base_s{seed}, +5M active_joint_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
