@@ -191,6 +191,26 @@ def test_the_head_learns_bins_and_the_model_reports_mean_and_spread():
         train_head(colour, type_mu[kind][:10])
 
 
+def test_pair_auc_is_the_chance_a_higher_type_pixel_reads_above_a_lower_one():
+    from asmp_envs.vision.evaluate import AUC_EDGES, pair_auc
+
+    def hist(pred):
+        return np.histogram(pred, bins=AUC_EDGES)[0].astype(float)
+
+    rng = np.random.default_rng(0)
+    lo, hi = rng.normal(1.0, 0.3, 400).clip(0.3, 2.9), rng.normal(1.4, 0.3, 300).clip(0.3, 2.9)
+    brute = ((hi[:, None] > lo[None]) + 0.5 * (hi[:, None] == lo[None])).mean()  # every pair of pixels
+    assert pair_auc(hist(lo), hist(hi)) == pytest.approx(brute, abs=0.01)  # to the bins' width
+    assert pair_auc(hist(lo), hist(lo)) == pytest.approx(0.5)
+    assert pair_auc(hist(np.full(5, 0.5)), hist(np.full(5, 2.5))) == 1.0
+    assert pair_auc(hist(np.full(5, 2.5)), hist(np.full(5, 0.5))) == 0.0
+    # a wide gap of means with overlapping pixels scores below a narrow gap with none
+    wide = pair_auc(hist(np.r_[np.full(90, 0.5), np.full(10, 2.0)]), hist(np.r_[np.full(50, 1.0), np.full(50, 2.9)]))
+    narrow = pair_auc(hist(np.full(100, 1.0)), hist(np.full(100, 1.2)))
+    assert wide < narrow == 1.0
+    assert pair_auc(hist(lo), np.zeros(len(AUC_EDGES) - 1)) is None
+
+
 @pytest.mark.slow
 def test_vision_evaluation_runs_end_to_end_at_a_tiny_size(dataset, tmp_path):
     from asmp_envs.vision import evaluate
@@ -209,11 +229,14 @@ def test_vision_evaluation_runs_end_to_end_at_a_tiny_size(dataset, tmp_path):
     for row in result["rows"].values():  # the mean prediction on each type's pixels, where the type is seen
         means = [m for m in row["mean_prediction_by_type"].values() if m is not None]
         assert means and all(0.0 < m < 4.0 for m in means)
+        aucs = [a for a in row["pair_auc"].values() if a is not None]
+        assert all(0.0 <= a <= 1.0 for a in aucs)
     # the saved heads scored again on the test set: the same scores, without training
     again = evaluate.main(["--rescore", "--test", str(dataset), "--out", str(tmp_path)])
     for name, row in result["rows"].items():
         assert again["rows"][name]["rmse"] == pytest.approx(row["rmse"], rel=1e-5)
         assert again["rows"][name]["mean_prediction_by_type"] == pytest.approx(row["mean_prediction_by_type"], rel=1e-5)
+        assert again["rows"][name]["pair_auc"] == pytest.approx(row["pair_auc"], abs=1e-3)
     assert json.loads((tmp_path / "vision.json").read_text())["rescore_command"].startswith("python -m")
     with pytest.raises(ValueError, match="scored on"):
         evaluate.rescore(tmp_path, tmp_path / "elsewhere")

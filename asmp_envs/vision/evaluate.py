@@ -7,8 +7,9 @@ Rows (each a head on the same frozen backbone unless said):
     dense_ceiling  a head trained on the true μ of ground pixels everywhere in the frames
 Scored on held-out trajectories in a held-out world (``--test``): per-pixel RMSE of the predicted
 μ over all ground pixels (sky and robot masked), and over tiles no test robot walked on; a
-per-type confusion (the type whose μ is nearest the prediction); the same model on overhead
-(drone) views of the test world, which it never trained on.
+per-type confusion (the type whose μ is nearest the prediction); how well each pair of types is told
+apart (``pair_auc``, named lower μ first); the same model on overhead (drone) views of the
+test world, which it never trained on.
 
     python -m asmp_envs.vision.evaluate --train passive=data/passive active=data/active \\
         --test data/test --out benchmarks/results/vision
@@ -17,6 +18,7 @@ per-type confusion (the type whose μ is nearest the prediction); the same model
 from __future__ import annotations
 
 import argparse
+import itertools
 import json
 import tempfile
 import time
@@ -28,6 +30,7 @@ import torch
 from tqdm import tqdm
 
 from asmp_envs.commands import recorded_command, shown_path
+from asmp_envs.vision.bins import FRICTION_BIN_EDGES
 from asmp_envs.vision.dataset import TraversalDataset
 from asmp_envs.vision.features import FeatureRows, FeatureStore
 from asmp_envs.vision.labels import dataset_world, frame_labels
@@ -96,15 +99,33 @@ def walked_tiles(ds: TraversalDataset) -> set[int]:
     return tiles
 
 
+# Predictions are binned this finely for ``pair_auc`` (the head's output lies within the bins' range).
+AUC_EDGES = np.linspace(FRICTION_BIN_EDGES[0], FRICTION_BIN_EDGES[-1], 551)
+
+
+def pair_auc(lower: np.ndarray, higher: np.ndarray) -> float | None:
+    """The chance that a pixel of the higher-μ type is predicted above one of the lower-μ type (ties
+    count half): the area under the ROC curve of telling the two apart by the prediction, from the two
+    types' histograms of predictions over the same bins. 0.5 is no better than chance, 1 a clean split.
+    A gap between the two mean predictions can be wide while the pixels overlap (and narrow with none
+    overlapping): this scores the overlap. None when a type has no pixels."""
+    n_lo, n_hi = lower.sum(), higher.sum()
+    if n_lo == 0 or n_hi == 0:
+        return None
+    below = np.concatenate([[0.0], np.cumsum(lower)[:-1]])  # lower-type pixels in the bins under each bin
+    return float((higher * (below + 0.5 * lower)).sum() / (n_lo * n_hi))
+
+
 def score(model: FrictionModel, ds: TraversalDataset, type_mus: dict[str, float], frames_every: int = 1) -> dict:
-    """RMSE over ground pixels, over never-walked tiles, the per-type confusion and the mean
-    prediction on each type's pixels."""
+    """RMSE over ground pixels, over never-walked tiles, the per-type confusion, the mean
+    prediction on each type's pixels and ``pair_auc`` of every pair of types, named lower μ first."""
     walked = walked_tiles(ds)
     names = list(type_mus)
     mus = np.array([type_mus[n] for n in names])
     sq_all, n_all, sq_new, n_new = 0.0, 0, 0.0, 0
     confusion = np.zeros((len(names), len(names)))
     pred_sum = np.zeros(len(names))
+    hist = np.zeros((len(names), len(AUC_EDGES) - 1))
     for shard in ds.shards():
         for f in range(0, len(shard["frame_step"]), frames_every):
             seg = shard["seg"][f]
@@ -121,9 +142,13 @@ def score(model: FrictionModel, ds: TraversalDataset, type_mus: dict[str, float]
             p_idx = np.abs(pred[:, None] - mus[None]).argmin(1)
             np.add.at(confusion, (t_idx, p_idx), 1)
             np.add.at(pred_sum, t_idx, pred)
+            bins = np.clip(np.searchsorted(AUC_EDGES, pred, side="right") - 1, 0, hist.shape[1] - 1)
+            np.add.at(hist, (t_idx, bins), 1)
     counts = confusion.sum(1)
     mean_pred = {n: float(pred_sum[i] / counts[i]) if counts[i] else None for i, n in enumerate(names)}
     confusion /= np.maximum(counts[:, None], 1)
+    by_mu = sorted(range(len(names)), key=lambda i: mus[i])
+    pairs = {f"{names[a]}-{names[b]}": pair_auc(hist[a], hist[b]) for a, b in itertools.combinations(by_mu, 2)}
     return {
         "rmse": float(np.sqrt(sq_all / max(n_all, 1))),
         "rmse_never_walked": float(np.sqrt(sq_new / n_new)) if n_new else None,
@@ -131,6 +156,7 @@ def score(model: FrictionModel, ds: TraversalDataset, type_mus: dict[str, float]
         "pixels_never_walked": n_new,
         "confusion": {"types": names, "rows_true_cols_predicted": confusion.round(3).tolist()},
         "mean_prediction_by_type": mean_pred,
+        "pair_auc": pairs,
     }
 
 
