@@ -80,6 +80,28 @@ def test_labels_from_estimated_odometry_carry_the_estimate_felt_there(dataset):
     assert img.shape == shard["rgb"][f].shape and (img != shard["rgb"][f]).any()
 
 
+def test_labels_where_the_robot_walked_straight_keep_only_low_yaw_rate_estimates(dataset):
+    from asmp_envs.vision.labels import dataset_world, frame_labels
+
+    ds = TraversalDataset(dataset)
+    shard = ds.shard(0)
+    world = dataset_world(ds.manifest)
+    yaw = np.unwrap(shard["est_yaw"])
+    rate = np.full(len(yaw), np.inf)
+    rate[30:] = np.abs(yaw[30:] - yaw[:-30]) / 0.6  # over the estimator's 0.6 s history
+    f = len(shard["frame_step"]) // 2
+    every = frame_labels(shard, f, ds.camera, world)
+    threshold = float(np.median(rate[every.step + 15]))  # some positions above it, some below
+    straight = frame_labels(shard, f, ds.camera, world, max_yaw_rate=threshold)
+    assert 0 < len(straight.mu) < len(every.mu)
+    assert (rate[straight.step + 15] <= threshold).all()
+    assert set(straight.step.tolist()) <= set(every.step.tolist())
+    loose = frame_labels(shard, f, ds.camera, world, max_yaw_rate=float(rate[np.isfinite(rate)].max()) + 1)
+    assert len(loose.mu) == len(frame_labels(shard, f, ds.camera, world, max_yaw_rate=1e9).mu)
+    with pytest.raises(ValueError, match="max_yaw_rate"):
+        frame_labels(shard, f, ds.camera, world, max_yaw_rate=0.0)
+
+
 def test_bad_data_gives_errors_that_name_the_file(dataset, tmp_path):
     import shutil
 

@@ -55,19 +55,21 @@ def gather(
     per_frame: int = 256,
     seed: int = 0,
     show: bool = True,
+    max_yaw_rate: float | None = None,
 ) -> dict[str, dict[str, np.ndarray | FeatureRows]]:
     """Features (per backbone, ``FeatureRows`` of files in ``scratch``) and labels of sampled label pixels
-    and of sampled ground pixels. Shards are read one at a time."""
+    and of sampled ground pixels. Shards are read one at a time. ``max_yaw_rate``: ``frame_labels``'."""
     rng = np.random.default_rng(seed)
     world = dataset_world(ds.manifest)
     dt = ds.manifest["dt"]
+    window_s = ds.manifest.get("estimator_history_s") or 0.6
     stores = {
         kind: {b: FeatureStore(scratch / f"{kind}_{b}.f32") for b in backbones} for kind in ("footprint", "dense")
     }
     out: dict[str, dict[str, list]] = {"footprint": {"est": [], "true": []}, "dense": {"true": []}}
     for shard in tqdm(ds.shards(), total=len(ds), desc=f"features {ds.root.name}", disable=not show):
         for f in range(len(shard["frame_step"])):
-            lab = frame_labels(shard, f, ds.camera, world, dt=dt)
+            lab = frame_labels(shard, f, ds.camera, world, dt=dt, max_yaw_rate=max_yaw_rate, window_s=window_s)
             seg = shard["seg"][f]
             picks = {}
             if len(lab.mu):
@@ -281,9 +283,10 @@ def type_frictions(ds: TraversalDataset) -> dict[str, float]:
 
 def run(
     train_sets: dict[str, Path], test: Path, out: Path, per_frame: int = 256, epochs: int = 20,
-    backbone: Path | None = None,
+    backbone: Path | None = None, max_yaw_rate: float | None = None,
 ) -> dict[str, Any]:  # fmt: skip
-    """``backbone``: a backbone file for the feature rows (default: ``ConvBackbone`` random weights, seed 0)."""
+    """``backbone``: a backbone file for the feature rows (default: ``ConvBackbone`` random weights, seed 0).
+    ``max_yaw_rate`` (rad/s): label only where the robot walked nearly straight (``frame_labels``)."""
     torch.set_num_threads(2)
     first = TraversalDataset(next(iter(train_sets.values())))
     test_ds = TraversalDataset(test, camera=first.camera)
@@ -297,12 +300,14 @@ def run(
         "test_set": shown_path(test),
     }
     result["backbone"] = conv_name if backbone is not None else "ConvBackbone(seed=0), random weights"
+    result["label_max_yaw_rate"] = max_yaw_rate
     result["rows"] = {}
     heads: dict[str, tuple[str, Any]] = {}
     for i, (name, path) in enumerate(train_sets.items()):
         ds = TraversalDataset(path, camera=first.camera)
         with tempfile.TemporaryDirectory(prefix="asmp_features_") as scratch:
-            heads.update(_heads_of(name, i == 0, gather(ds, backbones, Path(scratch), per_frame), ds, result, epochs))
+            data = gather(ds, backbones, Path(scratch), per_frame, max_yaw_rate=max_yaw_rate)
+            heads.update(_heads_of(name, i == 0, data, ds, result, epochs))
     out.mkdir(parents=True, exist_ok=True)
     label_figure(first, out / "labels_overlay.png")
     for name, (bb, head) in tqdm(heads.items(), desc="score"):
@@ -343,6 +348,9 @@ def main(argv: list[str] | None = None) -> dict:
     p.add_argument("--per-frame", type=int, default=256, help="label pixels sampled per frame")
     p.add_argument("--epochs", type=int, default=20)
     p.add_argument("--backbone", type=Path, default=None, help="a backbone file (default: random ConvBackbone)")
+    p.add_argument("--label-max-yaw-rate", type=float, default=None,
+                   help="rad/s: label only positions passed while the robot's mean yaw rate over the estimator's "
+                        "history was at most this (default: every position, as the paper)")  # fmt: skip
     p.add_argument("--rescore", action="store_true",
                    help="score the heads saved in --out on --test again (no training), in vision.json")  # fmt: skip
     args = p.parse_args(argv)
@@ -359,7 +367,7 @@ def main(argv: list[str] | None = None) -> dict:
             raise SystemExit(f"--train takes name=dataset_dir, got {item!r}")
         name, path = item.split("=", 1)
         sets[name] = Path(path)
-    result = run(sets, args.test, args.out, args.per_frame, args.epochs, args.backbone)
+    result = run(sets, args.test, args.out, args.per_frame, args.epochs, args.backbone, args.label_max_yaw_rate)
     result["command"] = recorded_command("asmp_envs.vision.evaluate", argv)
     (args.out / "vision.json").write_text(json.dumps(result, indent=2) + "\n")
     for name, row in result["rows"].items():

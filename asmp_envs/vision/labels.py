@@ -11,6 +11,14 @@ Which ê a position gets: ê at step τ summarises the last 0.6 s (the estimator
 history), so the position passed at step τ gets ê of step τ + 0.3 s, the middle of the window
 that contains it (``delay_s``). Positions whose τ + delay falls after a fall or the episode's end
 are dropped.
+
+Optionally (``max_yaw_rate``) only positions passed while the robot walked nearly straight are
+labelled: the robot's mean yaw rate over the estimator's window ending at τ + delay, from its own
+heading estimate (the IMU's yaw), at most ``max_yaw_rate``. Why: an estimator fitted on straight
+walks reads turning walks much worse. The shipped agents' concurrent estimators, fitted last at
+1 m/s straight, had per-step friction RMSE 0.59 (Active-SE) and 1.35 (Passive-SE) against the tile
+under the trunk where the yaw rate was below 0.15 rad/s, and 1.30 and 2.15 above 0.5 rad/s, in their
+vision collections of world 0 (``--seed 1``, steps more than 1 s into a tile).
 """
 
 from __future__ import annotations
@@ -63,14 +71,27 @@ def frame_labels(
     spacing: float = 0.1,
     width: float = TRUNK_WIDTH,
     delay_s: float = 0.3,
+    max_yaw_rate: float | None = None,
+    window_s: float = 0.6,
 ) -> FrameLabels:
-    """The label pixels of frame ``f`` of a shard (``world``: the ``TileWorld`` it was recorded in)."""
+    """The label pixels of frame ``f`` of a shard (``world``: the ``TileWorld`` it was recorded in).
+    ``max_yaw_rate`` (rad/s): label only positions whose estimate was made while the robot's mean yaw
+    rate over the last ``window_s`` (the estimator's history) was at most this; None labels all."""
     import cv2
 
     t = int(shard["frame_step"][f])
     alive = shard["alive"]
     last = int(np.flatnonzero(alive)[-1]) if alive.any() else -1
     delay = int(round(delay_s / dt))
+    straight = None
+    if max_yaw_rate is not None:
+        if not max_yaw_rate > 0:
+            raise ValueError(f"max_yaw_rate must be > 0 rad/s (or None for every position), got {max_yaw_rate}")
+        window = max(int(round(window_s / dt)), 1)
+        yaw = np.unwrap(shard["est_yaw"])
+        rate = np.full(len(yaw), np.inf)  # the first window's steps have no full window: not labelled
+        rate[window:] = np.abs(yaw[window:] - yaw[:-window]) / (window * dt)
+        straight = rate <= max_yaw_rate
     if true_pose:
         path = shard["true_xy"]
     else:  # the estimated path, relative to step t, placed at the true pose of step t
@@ -87,7 +108,7 @@ def frame_labels(
     for direction in (1, -1):
         pts, steps = _path_samples(path, t, direction, near, far, spacing, last)
         for a, b, step in zip(pts[:-1], pts[1:], steps[:-1], strict=True):
-            if step + delay > last:
+            if step + delay > last or (straight is not None and not straight[step + delay]):
                 continue
             d = b - a
             n = np.array([-d[1], d[0]]) / max(np.hypot(*d), 1e-9) * width / 2
