@@ -1790,3 +1790,51 @@ trials:
   what: the queue's active_joint_curriculum_anneal_s{seed} (2M settled), then the same stage for 2M steps more, its step size annealed again
   before: +10M passive_base_s{seed}, +5M active_joint_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
   walk_checks: 1000000
+# The vision labels come from walks the last stage never fits on: the collection commands 0.6-1.2 m/s with
+# turns of up to +-0.6 rad/s drawn every 4 s on 2 m tiles, where the last stage fits at 1 m/s straight on
+# 8 m tiles. There the shipped estimators' per-step friction RMSE was 0.59 / 1.35 (Active-SE / Passive-SE)
+# with the yaw rate below 0.15 rad/s and 1.30 / 2.15 above 0.5. The queue's last runs, then 1M steps of
+# the same stage under the collection's commands, for the shipped pair (Active-SE seed 1, Passive-SE seed 2)
+# and Active-SE's partner (Passive-SE seed 1).
+- name: passive_curriculum_anneal_turning_s{seed}
+  seeds: [1, 2]
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_anneal_s{seed}/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: &turning_kwargs
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  params: *est128_settle
+  what: the queue's passive_curriculum_anneal_s{seed}, then 1M steps of its last stage under the vision collection's commands (0.6-1.2 m/s, turning up to 0.6 rad/s, drawn every 4 s, 2 m tiles)
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
+- name: active_curriculum_anneal_turning_s{seed}
+  seeds: [1]
+  env: ASMP-Go1-Active-v0
+  partner: passive_curriculum_anneal_turning_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_anneal_s{seed}/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  params: *est128_settle
+  what: the queue's active_curriculum_anneal_s{seed}, then 1M steps of its last stage under the vision collection's commands (0.6-1.2 m/s, turning up to 0.6 rad/s, drawn every 4 s, 2 m tiles)
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
