@@ -33,7 +33,7 @@ from asmp_envs.commands import recorded_command, shown_path
 from asmp_envs.vision.bins import FRICTION_BIN_EDGES
 from asmp_envs.vision.dataset import TraversalDataset
 from asmp_envs.vision.features import FeatureRows, FeatureStore
-from asmp_envs.vision.labels import dataset_world, frame_labels
+from asmp_envs.vision.labels import ESTIMATOR_HISTORY_S, dataset_world, frame_labels
 from asmp_envs.vision.model import (
     ConvBackbone,
     FrictionModel,
@@ -62,7 +62,7 @@ def gather(
     rng = np.random.default_rng(seed)
     world = dataset_world(ds.manifest)
     dt = ds.manifest["dt"]
-    window_s = ds.manifest.get("estimator_history_s") or 0.6
+    window_s = ds.manifest.get("estimator_history_s") or ESTIMATOR_HISTORY_S
     stores = {
         kind: {b: FeatureStore(scratch / f"{kind}_{b}.f32") for b in backbones} for kind in ("footprint", "dense")
     }

@@ -31,6 +31,7 @@ from asmp_envs.cameras import camera_from_dict
 from asmp_envs.vision.dataset import SEG_ROBOT
 
 TRUNK_WIDTH = 0.3  # m: the Go1 trunk with its hips
+ESTIMATOR_HISTORY_S = 0.6  # the shipped agents' estimator window (30 steps at 50 Hz), for data sets that omit it
 
 
 @dataclass
@@ -72,7 +73,7 @@ def frame_labels(
     width: float = TRUNK_WIDTH,
     delay_s: float = 0.3,
     max_yaw_rate: float | None = None,
-    window_s: float = 0.6,
+    window_s: float = ESTIMATOR_HISTORY_S,
 ) -> FrameLabels:
     """The label pixels of frame ``f`` of a shard (``world``: the ``TileWorld`` it was recorded in).
     ``max_yaw_rate`` (rad/s): label only positions whose estimate was made while the robot's mean yaw
