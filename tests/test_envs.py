@@ -294,6 +294,32 @@ def test_set_command_and_fixed_command():
     np.testing.assert_allclose(obs[44:47], [0.2, 0.1, -0.3])
 
 
+def _drawn_commands(**cfg) -> np.ndarray:
+    """Every command four robots draw over 60 steps, drawn anew each step."""
+    task = Go1TerrainTask(4, TaskConfig(command_resample_s=0.02, **cfg, **SMALL))
+    task.seed(list(range(4)), [np.random.default_rng(i) for i in range(4)])
+    task.reset()
+    drawn = []
+    for _ in range(60):
+        task.step(np.zeros((4, 12)))
+        drawn.append(task.command.copy())
+    return np.concatenate(drawn)
+
+
+def test_command_straight_prob_mixes_straight_draws_into_the_sampled_ones():
+    ranges = {"command_vx_range": (0.6, 1.2), "command_vy_range": (-0.3, 0.3), "command_yaw_range": (-0.6, 0.6)}
+    mixed = _drawn_commands(command_straight_prob=0.5, **ranges)
+    straight = (mixed[:, 1] == 0) & (mixed[:, 2] == 0)
+    assert 0.35 < straight.mean() < 0.65, straight.mean()
+    assert ((mixed[:, 0] >= 0.6) & (mixed[:, 0] <= 1.2)).all()
+    assert np.abs(mixed[~straight, 2]).max() > 0.3  # the others still turn
+    assert ((_drawn_commands(command_straight_prob=1.0, **ranges)[:, 1:]) == 0).all()
+    assert not ((_drawn_commands(**ranges)[:, 1:]) == 0).all(axis=1).any()
+    for bad in (-0.1, 1.5):
+        with pytest.raises(ValueError, match="command_straight_prob"):
+            TaskConfig(command_straight_prob=bad)
+
+
 def test_rgb_array_render_headless():
     env = gym.make("Go1Friction-v0", render_mode="rgb_array", **SMALL)
     env.reset(seed=0)

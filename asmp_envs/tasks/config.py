@@ -105,6 +105,9 @@ class TaskConfig:
     command_vy_range: tuple[float, float] = (-0.6, 0.6)
     command_yaw_range: tuple[float, float] = (-1.0, 1.0)
     command_resample_s: float = 10.0
+    # The chance that a command draw walks straight ahead (vx from its range, vy = yaw rate = 0): a mix of
+    # the straight walks every estimation score uses and the turning walks a vision collection makes.
+    command_straight_prob: float = 0.0
     command: tuple[float, float, float] | None = None  # fixed command for every robot
     # episode
     episode_length_s: float = 20.0
@@ -187,6 +190,9 @@ class TaskConfig:
         self.command_vx_range = _pair("command_vx_range", self.command_vx_range)
         self.command_vy_range = _pair("command_vy_range", self.command_vy_range)
         self.command_yaw_range = _pair("command_yaw_range", self.command_yaw_range)
+        self.command_straight_prob = float(self.command_straight_prob)
+        if not 0.0 <= self.command_straight_prob <= 1.0:
+            raise ValueError(f"command_straight_prob is a probability in [0, 1], got {self.command_straight_prob}")
         if self.command is not None:
             command = tuple(float(c) for c in self.command)
             if len(command) != 3 or not all(math.isfinite(c) for c in command):

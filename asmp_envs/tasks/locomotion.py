@@ -443,6 +443,9 @@ class Go1TerrainTask:
             rng.uniform(*cfg.command_vy_range),
             rng.uniform(*cfg.command_yaw_range),
         )
+        # drawn only when asked for, so that every other configuration keeps its random stream
+        if cfg.command_straight_prob > 0 and rng.random() < cfg.command_straight_prob:
+            self.command[i, 1:] = 0.0
 
     # ------------------------------------------------------------------- step
     def step(self, action: np.ndarray, autoreset: bool = True) -> tuple:
