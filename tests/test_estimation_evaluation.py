@@ -66,6 +66,8 @@ def test_evaluate_agent_reports_both_measures_and_compare_gives_ratios():
     assert g["torque_penalty"] < 0 and g["foot_slip_speed"] >= 0 and g["robots"] == 20
     assert set(g["by_roughness"]) == {"0", "0.02"}
     assert sum(c["falls"] for c in g["falls_by_condition"]) == g["falls_at_mu_ge_0.5"]  # all of GRID's μ ≥ 0.5
+    shares = [w["share_of_squared_error"] for w in res["refit"]["grid_worst_robots"]]  # scored once, read here
+    assert shares == sorted(shares, reverse=True) and 0 < sum(shares) <= 1 + 1e-9
     other = dict(res, variant="active")
     other["on_policy"] = {k: dict(v) for k, v in res["on_policy"].items()}
     other["on_policy"]["grid"]["friction_loss"] = res["on_policy"]["grid"]["friction_loss"] / 2
@@ -74,6 +76,23 @@ def test_evaluate_agent_reports_both_measures_and_compare_gives_ratios():
     assert table["active"]["on_policy_grid_friction_loss_ratio"] == pytest.approx(0.5)
     with pytest.raises(ValueError, match="reference"):
         compare({"passive": res}, "nope")
+
+
+def test_worst_robots_ranks_held_out_robots_by_their_share_of_the_squared_error():
+    from types import SimpleNamespace
+
+    from asmp_envs.estimation.refit import worst_robots
+
+    rolls = [SimpleNamespace(name=f"w{c}", robot_mu=np.array([0.5, 1.0, 2.0]), robot_roughness=np.full(3, 0.01 * c),
+                             fell=np.array([False, True, False])) for c in range(2)]  # fmt: skip
+    # (rollout, step, robot) per scored pair: rollout 1's robot 1 errs by 3 on two steps, the rest by 1
+    index = np.array([[0, 5, 0], [0, 6, 0], [1, 5, 1], [1, 6, 1], [1, 5, 2]])
+    error = np.array([1.0, -1.0, 3.0, -3.0, 1.0])
+    worst = worst_robots(rolls, index, error, k=2)
+    assert [(w["world"], w["robot"]) for w in worst] == [("w1", 1), ("w0", 0)]
+    assert worst[0]["share_of_squared_error"] == pytest.approx(18 / 21) and worst[0]["steps"] == 2
+    assert worst[0]["mean_squared_error"] == pytest.approx(9.0) and worst[0]["fell"] and worst[0]["mu"] == 1.0
+    assert worst[1]["share_of_squared_error"] == pytest.approx(2 / 21) and worst[1]["roughness"] == 0.0
 
 
 def test_continuous_refit_fits_on_drawn_mu_and_scores_the_same_held_out_robots():

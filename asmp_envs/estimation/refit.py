@@ -176,8 +176,28 @@ def refit(
     ):
         if not rolls:
             continue
-        pred, targets = predict_histories(est, Histories(rolls, history_length, split["test"], 1))
+        scored = Histories(rolls, history_length, split["test"], 1)
+        pred, targets = predict_histories(est, scored)
         # on a constant-μ world the target μ is the robot's μ
         mu = np.round(targets[:, 0].astype(float), 4) if subset == "grid" else None
         result[subset] = estimate_scores(pred, targets, mu)
+        if subset == "grid":
+            result["grid_worst_robots"] = worst_robots(rolls, scored.index.numpy(), pred[:, 0] - targets[:, 0])
     return result
+
+
+def worst_robots(rollouts: list[Rollout], index: np.ndarray, error: np.ndarray, k: int = 5) -> list[dict[str, Any]]:
+    """The ``k`` held-out robots with the largest share of the squared friction error: a mean over
+    robots can be one robot's (a refit scored 0.108 where 230 of its 231 held-out robots gave 0.016)."""
+    keys, inverse = np.unique(index[:, [0, 2]], axis=0, return_inverse=True)  # (rollout, robot) pairs
+    sse = np.bincount(inverse.ravel(), weights=error.astype(float) ** 2, minlength=len(keys))
+    steps = np.bincount(inverse.ravel(), minlength=len(keys))
+    total = sse.sum() or 1.0  # an exact refit: every share 0
+    out = []
+    for j in np.argsort(-sse)[:k]:
+        c, i = (int(x) for x in keys[j])
+        r = rollouts[c]
+        out.append({"world": r.name, "robot": i, "mu": float(r.robot_mu[i]), "roughness": float(r.robot_roughness[i]),
+                    "fell": bool(r.fell[i]), "steps": int(steps[j]), "share_of_squared_error": float(sse[j] / total),
+                    "mean_squared_error": float(sse[j] / steps[j])})  # fmt: skip
+    return out
