@@ -1838,3 +1838,134 @@ trials:
   what: the queue's active_curriculum_anneal_s{seed}, then 1M steps of its last stage under the vision collection's commands (0.6-1.2 m/s, turning up to 0.6 rad/s, drawn every 4 s, 2 m tiles)
   before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
   walk_checks: 1000000
+# The turning stage above read the straight grid worse (every own estimator: friction +17-56 %, roughness
+# +30-47 %; Active-SE seed 1's friction 1.97x its refit), the grid-only stage reads the vision collection
+# worse: fit on a mix of both. The same 1M steps from the queue's last runs under the collection's commands,
+# half of the command draws straight ahead (command_straight_prob 0.5: vy = yaw rate = 0, vx from
+# 0.6-1.2 m/s), all four staged variants on three seeds, so that it can be the queue's last stage.
+- name: passive_curriculum_anneal_mixed_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_anneal_s{seed}/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: &mixed_kwargs
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.5
+  params: *est128_settle
+  what: the queue's passive_curriculum_anneal_s{seed}, then 1M steps of its last stage under the vision collection's commands with half the draws straight ahead (2 m tiles)
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
+- name: active_curriculum_anneal_mixed_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-Active-v0
+  partner: passive_curriculum_anneal_mixed_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_anneal_s{seed}/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: &mixed_active_kwargs
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.5
+  params: *est128_settle
+  what: the queue's active_curriculum_anneal_s{seed}, then 1M steps of its last stage under the vision collection's commands with half the draws straight ahead (2 m tiles)
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
+- name: active_roughness_curriculum_anneal_mixed_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_curriculum_anneal_mixed_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_curriculum_anneal_s{seed}/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *mixed_active_kwargs
+  params: *est128_settle
+  what: the queue's active_roughness_curriculum_anneal_s{seed}, then 1M steps of its last stage under the vision collection's commands with half the draws straight ahead (2 m tiles)
+  before: +10M passive_base_s{seed}, +5M active_roughness_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
+- name: active_joint_curriculum_anneal_mixed_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-ActiveJoint-v0
+  partner: passive_curriculum_anneal_mixed_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_joint_curriculum_anneal_s{seed}/ppo/ASMP-Go1-ActiveJoint-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *mixed_active_kwargs
+  params: *est128_settle
+  what: the queue's active_joint_curriculum_anneal_s{seed}, then 1M steps of its last stage under the vision collection's commands with half the draws straight ahead (2 m tiles)
+  before: +10M passive_base_s{seed}, +5M active_joint_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
+# The mix above on 2 m tiles read roughness worse than the turning stage (Passive-SE seed 1 0.058 -> 0.115,
+# turning 0.077): walking straight crosses more tile borders, where the feet stand on another roughness than
+# the trunk. The same mix on the grid-only stage's 8 m tiles (μ still redrawn every 2 s), for the shipped pair
+# (Active-SE seed 1, Passive-SE seed 2) and Active-SE's partner.
+- name: passive_curriculum_anneal_mixed8_s{seed}
+  seeds: [1, 2]
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_anneal_s{seed}/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.5
+  params: *est128_settle
+  what: the queue's passive_curriculum_anneal_s{seed}, then 1M steps of its last stage under the vision collection's commands with half the draws straight ahead, on 8 m tiles
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
+- name: active_curriculum_anneal_mixed8_s{seed}
+  seeds: [1]
+  env: ASMP-Go1-Active-v0
+  partner: passive_curriculum_anneal_mixed8_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_anneal_s{seed}/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.5
+  params: *est128_settle
+  what: the queue's active_curriculum_anneal_s{seed}, then 1M steps of its last stage under the vision collection's commands with half the draws straight ahead, on 8 m tiles
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
