@@ -1917,10 +1917,11 @@ trials:
   walk_checks: 1000000
 # The mix above on 2 m tiles read roughness worse than the turning stage (Passive-SE seed 1 0.058 -> 0.115,
 # turning 0.077): walking straight crosses more tile borders, where the feet stand on another roughness than
-# the trunk. The same mix on the grid-only stage's 8 m tiles (μ still redrawn every 2 s), for the shipped pair
-# (Active-SE seed 1, Passive-SE seed 2) and Active-SE's partner.
+# the trunk. The same mix on the grid-only stage's 8 m tiles (μ still redrawn every 2 s): first the shipped pair
+# (Active-SE seed 1, Passive-SE seed 2) and Active-SE's partner, then, its labels as good as the 2 m mix's,
+# all four staged variants on three seeds (the paper queue's `mixed` stage, benchmarks/trials/paper.yml).
 - name: passive_curriculum_anneal_mixed8_s{seed}
-  seeds: [1, 2]
+  seeds: [0, 1, 2]
   env: ASMP-Go1-Passive-v0
   warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_anneal_s{seed}/ppo/ASMP-Go1-Passive-v0_1
   steps: 1000000
@@ -1944,7 +1945,7 @@ trials:
   before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
   walk_checks: 1000000
 - name: active_curriculum_anneal_mixed8_s{seed}
-  seeds: [1]
+  seeds: [0, 1, 2]
   env: ASMP-Go1-Active-v0
   partner: passive_curriculum_anneal_mixed8_s{seed}
   warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_anneal_s{seed}/ppo/ASMP-Go1-Active-v0_1
@@ -1952,7 +1953,7 @@ trials:
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
-  env_kwargs:
+  env_kwargs: &mixed8_active_kwargs
   - privileged_critic:True
   - friction_source:'robot'
   - reward_scale:-3.0
@@ -1968,4 +1969,32 @@ trials:
   params: *est128_settle
   what: the queue's active_curriculum_anneal_s{seed}, then 1M steps of its last stage under the vision collection's commands with half the draws straight ahead, on 8 m tiles
   before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
+- name: active_roughness_curriculum_anneal_mixed8_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_curriculum_anneal_mixed8_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_curriculum_anneal_s{seed}/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *mixed8_active_kwargs
+  params: *est128_settle
+  what: the queue's active_roughness_curriculum_anneal_s{seed}, then 1M steps of its last stage under the vision collection's commands with half the draws straight ahead, on 8 m tiles
+  before: +10M passive_base_s{seed}, +5M active_roughness_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
+- name: active_joint_curriculum_anneal_mixed8_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-ActiveJoint-v0
+  partner: passive_curriculum_anneal_mixed8_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_joint_curriculum_anneal_s{seed}/ppo/ASMP-Go1-ActiveJoint-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *mixed8_active_kwargs
+  params: *est128_settle
+  what: the queue's active_joint_curriculum_anneal_s{seed}, then 1M steps of its last stage under the vision collection's commands with half the draws straight ahead, on 8 m tiles
+  before: +10M passive_base_s{seed}, +5M active_joint_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
   walk_checks: 1000000
