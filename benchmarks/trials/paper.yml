@@ -40,6 +40,16 @@
 # took seed 0's on-policy ratio to its partner 0.54x -> 0.45x. Active-SE's and Passive-SE's curriculum_anneal
 # runs of every seed are the settle2m trials, linked in runs/ (the same zoo.train commands but for the log
 # folder); Active-Roughness's and Active-Joint's were trained by this queue.
+# Last, that stage for 1M env steps more under the vision collection's commands (0.6-1.2 m/s, turning up to
+# 0.6 rad/s, drawn every 4 s) with half of the draws straight ahead (command_straight_prob 0.5), on its 8 m tiles:
+# fitted only at 1 m/s straight, the shipped Active-SE's per-step friction error in the vision collection grew
+# with the yaw rate (RMSE 0.59 below 0.15 rad/s, 1.30 above 0.5), and its head told ice from gravel less well
+# than Passive-SE's. Recipe trials *_curriculum_anneal_mixed8_s{0,1,2}, every staged variant's run of this stage,
+# linked in runs/ (the same zoo.train commands but for the log folder): the shipped pair's vision labels 0.494 ->
+# 0.396 RMSE (Passive-SE's 0.698 -> 0.499), every pair of the paper's types further apart than in Passive-SE's
+# head; Active-SE's own friction ratio 0.45x / 0.13x / 0.27x -> 0.51x / 0.12x / 0.27x; Active-Roughness's roughness
+# ratio 1.12x -> 1.44x on the mean (benchmarks/results/asmp/paper/README.md). On 2 m tiles (*_mixed_s{seed})
+# the same stage cost every own roughness reading 41-100 %.
 logs: logs/paper
 out: benchmarks/results/asmp/paper
 agents: trained_agents
@@ -69,10 +79,17 @@ stages:                                         # tag, zoo.train --stage, env st
   # annealed estimator stage once more for the estimator the fine-tuned policy lost (not scored in between)
   - {tag: curriculum, stage: policy, steps: 3000000, scored: false, env_kwargs: ["terrain_curriculum:True"],
      drop_env_kwargs: [command_vx_range, command_vy_range, command_yaw_range, tile_size, tile_rows, tile_cols]}
-  # (128 estimator steps per rollout, not the config's 32: see the comment at the top)
-  - {tag: curriculum_anneal, stage: estimator, steps: 2000000, deterministic_rollouts: true,
+  # (128 estimator steps per rollout, not the config's 32: see the comment at the top; scored, as the stage
+  # before the last one, for the tables' comparison)
+  - {tag: curriculum_anneal, stage: estimator, steps: 2000000, deterministic_rollouts: true, scored: true,
      estimator_lr_schedule: linear, env_kwargs: *straight_8m, drop_env_kwargs: [terrain_curriculum],
-     params: ["callback:[{'asmp_envs.estimation.training.EstimatorCallback': {'updates_per_rollout': 128, 'batch_size': 1024, 'replay_rollouts': 4, 'heldout_every': 8, 'settle_steps': 30}}]"]}
+     params: &est128_settle ["callback:[{'asmp_envs.estimation.training.EstimatorCallback': {'updates_per_rollout': 128, 'batch_size': 1024, 'replay_rollouts': 4, 'heldout_every': 8, 'settle_steps': 30}}]"]}
+  # (the same stage under the vision collection's commands, half of the draws straight ahead, on its 8 m tiles:
+  # see the comment at the top)
+  - {tag: mixed, stage: estimator, steps: 1000000, deterministic_rollouts: true, estimator_lr_schedule: linear,
+     env_kwargs: ["command_vx_range:[0.6,1.2]", "command_vy_range:[0.0,0.0]", "command_yaw_range:[-0.6,0.6]",
+                  "command_resample_s:4.0", "command_straight_prob:0.5"],
+     drop_env_kwargs: [command_vx_range, command_vy_range, command_yaw_range], params: *est128_settle}
 staged: [passive, active, active_roughness, active_joint]
 stage_scored_seeds: []     # seeds whose intermediate stage is scored too; walk checks measure it on every seed
 main_loss: {active_roughness: roughness_loss}  # the loss a variant is meant to improve (the median seed's)

@@ -1,1 +1,1 @@
-../../../../benchmarks/results/asmp/paper/runs/active_curriculum_anneal_s1/ppo/ASMP-Go1-Active-v0_1/ASMP-Go1-Active-v0/config.yml
+../../../../benchmarks/results/asmp/paper/runs/active_mixed_s1/ppo/ASMP-Go1-Active-v0_1/ASMP-Go1-Active-v0/config.yml

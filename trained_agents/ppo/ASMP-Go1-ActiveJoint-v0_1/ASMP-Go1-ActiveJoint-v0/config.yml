@@ -1,1 +1,1 @@
-../../../../benchmarks/results/asmp/paper/runs/active_joint_curriculum_anneal_s0/ppo/ASMP-Go1-ActiveJoint-v0_1/ASMP-Go1-ActiveJoint-v0/config.yml
+../../../../benchmarks/results/asmp/paper/runs/active_joint_mixed_s0/ppo/ASMP-Go1-ActiveJoint-v0_1/ASMP-Go1-ActiveJoint-v0/config.yml

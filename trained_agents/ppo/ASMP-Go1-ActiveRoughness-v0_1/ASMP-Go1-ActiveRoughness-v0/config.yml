@@ -1,1 +1,1 @@
-../../../../benchmarks/results/asmp/paper/runs/active_roughness_curriculum_anneal_s0/ppo/ASMP-Go1-ActiveRoughness-v0_1/ASMP-Go1-ActiveRoughness-v0/config.yml
+../../../../benchmarks/results/asmp/paper/runs/active_roughness_mixed_s0/ppo/ASMP-Go1-ActiveRoughness-v0_1/ASMP-Go1-ActiveRoughness-v0/config.yml

@@ -1,1 +1,1 @@
-../../../../benchmarks/results/asmp/paper/runs/passive_curriculum_anneal_s2/ppo/ASMP-Go1-Passive-v0_1/ASMP-Go1-Passive-v0/args.yml
+../../../../benchmarks/results/asmp/paper/runs/passive_mixed_s2/ppo/ASMP-Go1-Passive-v0_1/ASMP-Go1-Passive-v0/args.yml
