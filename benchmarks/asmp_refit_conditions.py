@@ -27,7 +27,8 @@ from asmp_envs.estimation.metrics import on_policy_metrics
 from asmp_envs.estimation.refit import refit
 from asmp_envs.estimation.rollouts import EvaluationGrid, rollout
 
-# The paper queue's last estimator stage (benchmarks/trials/paper.yml, curriculum_anneal): its world.
+# The paper queue's curriculum_anneal stage (benchmarks/trials/paper.yml; the mixed stage after it keeps
+# its tiles): its world.
 STAGE_WORLD = {"tile_size": 8.0, "tile_rows": 4, "tile_cols": 4}  # on world 0, the training world
 STAGE_REDRAW_S = 2.0
 SCORES = ("friction_loss", "roughness_loss", "r2_friction", "r2_roughness", "spearman_mu", "samples")
