@@ -27,8 +27,13 @@ def _shown_arg(arg: str) -> str:
     return shown_path(arg) if os.path.isabs(arg) else arg
 
 
-def recorded_command(module: str, argv: list[str] | None = None) -> str:
+def recorded_command(module: str, argv: list[str] | None = None, explicit: dict[str, object] | None = None) -> str:
     """``python -m <module> <argv>``, quoted for a shell, absolute paths shown relative to the
-    repository; ``argv`` defaults to this process's arguments."""
-    args = sys.argv[1:] if argv is None else argv
+    repository; ``argv`` defaults to this process's arguments. ``explicit`` maps options to the values
+    they took: each one the command line left to its default is written out, for defaults that
+    change over time (the shipped agent), so that the command still names what ran."""
+    args = list(sys.argv[1:] if argv is None else argv)
+    for flag, value in (explicit or {}).items():
+        if not any(a == flag or a.startswith(f"{flag}=") for a in args):
+            args += [flag, os.fspath(value) if isinstance(value, os.PathLike) else str(value)]
     return shlex.join(["python", "-m", module, *(_shown_arg(a) for a in args)])

@@ -12,7 +12,7 @@ from asmp_envs.envs import Go1Env, Go1SB3VecEnv, Go1VectorEnv
 from asmp_envs.registration import BASE_TASKS
 from asmp_envs.sim import go1
 from asmp_envs.tasks.config import DEFAULT_REWARD_SCALES, TaskConfig
-from asmp_envs.tasks.locomotion import OBS_DIM, Go1TerrainTask, combine_rewards
+from asmp_envs.tasks.locomotion import OBS_DIM, Go1TerrainTask, combine_rewards, stumbling
 
 ENV_IDS = list(BASE_TASKS)
 SMALL = {"tile_rows": 6, "tile_cols": 6}
@@ -80,7 +80,7 @@ def test_batched_env_matches_single_envs():
 def test_every_reward_term_fires_in_a_random_rollout_and_total_is_the_combination():
     fired = dict.fromkeys(DEFAULT_REWARD_SCALES, False)
     for combination in ("positive_exp", "sum", "clip"):
-        scales = {"feet_clearance": -30.0}  # off by default; on here so that it can fire
+        scales = {"feet_clearance": -30.0, "feet_stumble": -1.0}  # off by default; on here so that they can fire
         task = Go1TerrainTask(64, TaskConfig(reward_combination=combination, reward_scales=scales, **SMALL))
         task.seed(range(64), [np.random.default_rng(i) for i in range(64)])
         task.reset()
@@ -121,7 +121,8 @@ def test_every_reward_term_fires_in_a_constructed_state():
     task.gait_phase[:] = 0.3
     terms = task._reward_terms(task._kinematics())
     for name, value in terms.items():
-        assert value[0] != 0, name
+        if name != "feet_stumble":  # lying on its side, no foot pushes against a bump (its own tests below)
+            assert value[0] != 0, name
     assert terms["collision"][0] >= 1
     np.testing.assert_allclose(terms["action_rate"], 12 * 1.0**2)
     np.testing.assert_allclose(terms["action_smoothness"], 12 * (0.5 + 1.0 + 0.2) ** 2)
@@ -486,3 +487,28 @@ def test_feet_clearance_term_is_the_swing_height_error():
     assert np.all(term > 2 * 0.05**2)  # the feet rest on the ground: most of the apex, on two feet
     _, _, _, _, info = task.step(np.zeros((2, 12)))
     assert np.all(info["reward_feet_clearance"] == 0)  # weight 0 by default: the paper's reward unchanged
+
+
+def test_stumbling_is_a_foot_pushed_sideways_five_times_harder_than_up():
+    f = np.zeros((3, 4, 3))
+    f[0, 0] = [0.0, 0.0, -40.0]  # standing: held up
+    f[1, 1] = [30.0, 40.0, 9.0]  # ‖F_xy‖ = 50 > 5 x 9: against the side of a bump
+    f[2, 2] = [30.0, 40.0, 11.0]  # 50 < 55: a steep push, still standing on it
+    s = stumbling(f)
+    assert s.tolist() == [[False] * 4, [False, True, False, False], [False] * 4]
+
+
+def test_foot_contact_force_is_the_world_frame_net_force_on_each_foot():
+    task = Go1TerrainTask(2, TaskConfig(**{**SMALL, "roughness_levels": None}))
+    task.seed(range(2), [np.random.default_rng(i) for i in range(2)])
+    task.reset()
+    for _ in range(100):  # settle standing on flat ground
+        task.step(np.zeros((2, 12)))
+    k = task._kinematics()
+    f = k["foot_contact_force"]
+    assert f.shape == (2, 4, 3)
+    # on flat ground the normal is world z: the vertical part is the touch sensor's normal force
+    assert np.all(k["foot_force"] > 10)
+    np.testing.assert_allclose(np.abs(f[..., 2]), k["foot_force"], rtol=1e-6)
+    assert np.all(np.linalg.norm(f[..., :2], axis=-1) < 0.5 * np.abs(f[..., 2]))  # inside the friction cone
+    assert not stumbling(f).any()

@@ -199,7 +199,7 @@ def test_steps_unchanged_restarts_at_a_redraw_and_at_an_episode_start():
     env.recorder = Recorder()
     env.reset()
     dones_at = []
-    for t in range(80):  # 1.6 s: redraws every 0.3 s and one autoreset at 1 s
+    for _ in range(80):  # 1.6 s: redraws every 0.3 s and one autoreset at 1 s
         _, _, dones, _ = env.step(np.zeros((6, 12)))
         dones_at.append(dones.copy())
     targets = np.stack([s[0] for s in seen])

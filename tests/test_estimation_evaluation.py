@@ -10,7 +10,7 @@ from asmp_envs.envs.vector import Go1SB3VecEnv
 from asmp_envs.estimation.concurrent import EstimationConfig
 from asmp_envs.estimation.estimator import Estimator
 from asmp_envs.estimation.evaluation import compare, continuous_rollouts, evaluate_agent, fit_roughness
-from asmp_envs.estimation.metrics import falls_by_condition, on_policy_metrics, spearman
+from asmp_envs.estimation.metrics import falls_by_condition, on_policy_metrics, spearman, stumble_scores
 from asmp_envs.estimation.refit import Histories
 from asmp_envs.estimation.rollouts import EvaluationGrid, Rollout, contact_slip, foot_slip_speeds, rollout
 from asmp_envs.estimation.wrappers import EstimatorVecEnv
@@ -139,6 +139,28 @@ def test_falls_are_located_by_condition_and_time():
     assert falls_by_condition([r], grid) == [{"mu": 0.5, "roughness": 0.02, "falls": 1, "fall_times_s": [0.3]}]
     r.fell[:] = False
     assert falls_by_condition([r], grid) == []
+
+
+def test_stumbles_are_counted_per_step_and_in_the_second_before_each_fall():
+    t, n = 10, 2  # 0.1 s per step
+    alive = np.ones((t, n), bool)
+    alive[6:, 1] = False  # robot 1 fell in step 5 (alive for 6 steps)
+    stumbles = np.zeros((t, n), np.int8)
+    stumbles[9, 0] = 2  # robot 0 stumbles with two feet once
+    stumbles[4, 1] = stumbles[5, 1] = 1  # robot 1 trips before its fall
+    stumbles[8, 1] = 3  # after its episode ended: not counted
+    z = np.zeros((t, n))
+    r = Rollout("roughness 0.04 m", np.array([2.0, 2.0]), np.full(n, 0.04), z, z, z, alive, alive,
+                z, z, z, z, fell=np.array([False, True]), stumbles=stumbles)  # fmt: skip
+    s = stumble_scores([r], dt=0.1, window_s=0.5)
+    assert s["stumbles_per_step"] == pytest.approx(4 / 16)  # 16 alive robot-steps
+    assert s["stumbling_step_share"] == pytest.approx(3 / 16)
+    assert s["stumbles_per_step_last_0.5s_before_a_fall"] == pytest.approx(2 / 5)  # steps 1-5
+    r.fell[:] = False
+    assert s.keys() == stumble_scores([r], dt=0.1, window_s=0.5).keys()
+    assert stumble_scores([r], dt=0.1, window_s=0.5)["stumbles_per_step_last_0.5s_before_a_fall"] is None
+    r.stumbles = None  # a rollout that did not record them: no stumble scores
+    assert stumble_scores([r], dt=0.1) == {}
 
 
 def test_a_friction_or_roughness_the_env_cannot_make_is_refused_with_the_range():

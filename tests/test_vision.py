@@ -262,6 +262,15 @@ def test_vision_evaluation_runs_end_to_end_at_a_tiny_size(dataset, tmp_path):
     assert json.loads((tmp_path / "vision.json").read_text())["rescore_command"].startswith("python -m")
     with pytest.raises(ValueError, match="scored on"):
         evaluate.rescore(tmp_path, tmp_path / "elsewhere")
+    # a second draw's folder: every row scored, only the labellers' figures and the JSON written
+    lean = tmp_path / "labellers_only"
+    small = evaluate.main(
+        ["--train", f"passive={dataset}", "--test", str(dataset), "--out", str(lean), "--epochs", "1",
+         "--per-frame", "16", "--labellers-only"]
+    )  # fmt: skip
+    assert set(small["rows"]) == set(result["rows"])
+    assert sorted(p.name for p in lean.iterdir()) == ["predictions_passive.png", "vision.json"]
+    assert "--labellers-only" in json.loads((lean / "vision.json").read_text())["command"]
 
 
 @pytest.mark.slow

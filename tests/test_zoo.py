@@ -475,6 +475,13 @@ def test_recorded_commands_paste_into_a_shell_as_the_arguments_they_ran():
     assert shlex.split(recorded_command("asmp_envs.planning.costs", argv)) == [
         "python", "-m", "asmp_envs.planning.costs", *argv,
     ]  # fmt: skip
+    # a default that changes over time (the shipped agent) is written out when left to its default
+    shipped = ROOT / "trained_agents" / "ppo" / "ASMP-Go1-Passive-v0_1"
+    assert shlex.split(recorded_command("asmp_envs.planning.costs", ["--out", "x"], explicit={"--agent": shipped})) == [
+        "python", "-m", "asmp_envs.planning.costs", "--out", "x", "--agent", "trained_agents/ppo/ASMP-Go1-Passive-v0_1",
+    ]  # fmt: skip
+    for given in (["--agent", "mine"], ["--agent=mine"]):  # given: recorded as given, not twice
+        assert recorded_command("m", given, explicit={"--agent": shipped}) == shlex.join(["python", "-m", "m", *given])
 
 
 @pytest.mark.slow

@@ -91,10 +91,13 @@ class Go1Env(gym.Env):
     | action_rate | ‖a_t − a_{t−1}‖² | −0.1 |
     | action_smoothness | ‖a_t − 2a_{t−1} + a_{t−2}‖² | −0.1 |
     | feet_clearance | Σ_feet (1 − κ) · (h · l(φ) + r_foot − z_foot)², l rising 0 → 1 → 0 over the swing | 0 (off) |
+    | feet_stumble | 1 if any foot's contact force is ‖F_xy‖ > 5 · |F_z| (world frame), else 0 | 0 (off) |
 
     ``feet_clearance`` is not in the paper's table: walk-these-ways' ``feet_clearance_cmd_linear``
     (its scale −30), with h = ``foot_clearance_height`` (0.08 m) and z_foot the foot centre's world
     height (the terrain is centred on z = 0), switched on with ``reward_scales={"feet_clearance": -30}``.
+    ``feet_stumble`` is not in it either: legged_gym's stumble penalty (``_reward_stumble``, a foot that
+    hits the side of a bump instead of standing on it; its scale 0 there too).
 
     κ is the desired contact state of each foot: with φ the foot's clock phase (offsets FR 0,
     FL 0.5, RR 0.5, RL 0: a trot), remapped so that stance is φ ∈ [0, 0.5),

@@ -71,6 +71,26 @@ def falls_by_condition(rolls: list[Rollout], grid: EvaluationGrid) -> list[dict[
     return rows
 
 
+def stumble_scores(rolls: list[Rollout], dt: float, window_s: float = 1.0) -> dict[str, float | None]:
+    """Stumbling feet per robot and step (legged_gym's test) over the first episodes, and over the last
+    ``window_s`` before each fall: whether the falls are trips. Empty where a rollout did not record them."""
+    if any(r.stumbles is None for r in rolls):
+        return {}
+    alive = np.concatenate([r.alive.ravel() for r in rolls])
+    stumbles = np.concatenate([r.stumbles.ravel() for r in rolls]).astype(float)
+    w = max(int(round(window_s / dt)), 1)
+    before = []
+    for r in rolls:
+        for i in np.flatnonzero(r.fell):
+            t = int(r.alive[:, i].sum())  # the step it fell in is its last alive one
+            before.append(r.stumbles[max(t - w, 0) : t, i].mean())
+    return {
+        "stumbles_per_step": float(stumbles[alive].mean()),
+        "stumbling_step_share": float((stumbles[alive] > 0).mean()),
+        f"stumbles_per_step_last_{window_s:g}s_before_a_fall": float(np.mean(before)) if before else None,
+    }
+
+
 def estimate_scores(
     pred: np.ndarray, target: np.ndarray, mu: np.ndarray | None = None, frictions: tuple[float, ...] | None = None
 ) -> dict[str, Any]:
@@ -128,6 +148,7 @@ def on_policy_metrics(rollouts: list[Rollout], grid: EvaluationGrid) -> dict[str
             falls=int(sum(r.fell.sum() for r in rolls)),
             robots=int(sum(len(r.fell) for r in rolls)),
         )
+        part.update(stumble_scores(rolls, grid.seconds / max(rolls[0].alive.shape[0], 1)))
         if subset == "grid":
             part["falls_at_mu_ge_0.5"] = int(np.sum(fell_mu >= 0.5))
             part["falls_by_condition"] = falls_by_condition(rolls, grid)

@@ -16,6 +16,7 @@ from tqdm import tqdm
 from asmp_envs.estimation.estimator import OUTPUT_NAMES
 from asmp_envs.estimation.training import find_estimator_env
 from asmp_envs.tasks.config import FRICTION_MAX, ROUGHNESS_MAX
+from asmp_envs.tasks.locomotion import stumbling
 
 # The grid's constant worlds are 16 x 16 tiles of this size (32 m), whatever tiles the agent trained on:
 # an agent's own tile_size would otherwise carry over (a stage trained on 8 m tiles was scored on a 128 m world).
@@ -70,12 +71,17 @@ class Rollout:
     vx: np.ndarray  # (T, N) trunk-frame forward speed
     command_vx: np.ndarray  # (T, N) the forward speed the robot was commanded during the step
     fell: np.ndarray  # (N,)
+    # (T, N) int8: how many feet stumbled in the step (legged_gym's test, locomotion.stumbling); None where
+    # not recorded
+    stumbles: np.ndarray | None = None
     extra: dict = field(default_factory=dict)
 
 
-def foot_slip_speeds(task, info: dict[str, np.ndarray]) -> np.ndarray:
-    """(N, 4) horizontal speed (m/s) of each foot in contact, NaN for a foot in the air."""
-    speed = np.linalg.norm(task._kinematics()["foot_vel"][..., :2], axis=-1)
+def foot_slip_speeds(task, info: dict[str, np.ndarray], kinematics: dict | None = None) -> np.ndarray:
+    """(N, 4) horizontal speed (m/s) of each foot in contact, NaN for a foot in the air
+    (``kinematics``: the task's ``_kinematics()`` of this step, where the caller has it)."""
+    k = task._kinematics() if kinematics is None else kinematics
+    speed = np.linalg.norm(k["foot_vel"][..., :2], axis=-1)
     return np.where(info["foot_contact"], speed, np.nan)
 
 
@@ -145,6 +151,7 @@ def rollout(
         "slip": np.full(shape, np.nan, np.float32),
         "vx": np.zeros(shape, np.float32),
         "command_vx": np.zeros(shape, np.float32),
+        "stumbles": np.zeros(shape, np.int8),
     }
     alive = np.ones(n, dtype=bool)
     fell = np.zeros(n, dtype=bool)
@@ -162,7 +169,9 @@ def rollout(
         out["alive"][t] = alive
         out["valid"][t] = alive & (t + 1 >= h)  # the history holds h observations of this episode
         out["torque_sq"][t] = np.sum(task.actuator_force**2, axis=1)
-        out["slip"][t] = contact_slip(foot_slip_speeds(task, info))
+        k = task._kinematics()
+        out["slip"][t] = contact_slip(foot_slip_speeds(task, info, k))
+        out["stumbles"][t] = stumbling(k["foot_contact_force"]).sum(axis=1)
         out["vx"][t] = info["base_lin_vel"][:, 0]
         fell |= info["fell"] & alive
         alive &= ~dones

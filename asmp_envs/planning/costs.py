@@ -245,7 +245,7 @@ def main(argv: list[str] | None = None) -> dict[str, Any]:
     result = measure_cost_functions(
         args.agent, tasks, tuple(args.seeds), tuple(args.frictions), args.robots, args.seconds
     )
-    result["command"] = recorded_command("asmp_envs.planning.costs", argv)
+    result["command"] = recorded_command("asmp_envs.planning.costs", argv, explicit={"--agent": args.agent})
     args.out.parent.mkdir(parents=True, exist_ok=True)
     args.out.write_text(json.dumps(result, indent=2) + "\n")
     plot(result, args.out.with_suffix(".png"))

@@ -246,7 +246,7 @@ def main(argv: list[str] | None = None) -> dict:
     args = p.parse_args(argv)
     models = dict(item.split("=", 1) for item in args.vision_model)
     result = run(args.agent, args.costs, args.out, args.runs, args.seed, video=not args.no_video, vision_models=models)
-    result["command"] = recorded_command("asmp_envs.planning.experiment", argv)
+    result["command"] = recorded_command("asmp_envs.planning.experiment", argv, explicit={"--agent": args.agent})
     (args.out / "figure7.json").write_text(json.dumps(result, indent=2) + "\n")
     for key, ex in result["executions"].items():
         t = "did not arrive" if ex["time_mean_s"] is None else f"{ex['time_mean_s']:.1f} ± {ex['time_std_s']:.1f} s"

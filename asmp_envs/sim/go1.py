@@ -259,3 +259,14 @@ def _add_sensors(spec: mujoco.MjSpec) -> None:
             objname=body,
         )
         s.intprm = [1, 0, 1]  # data = found (bit 0), reduce = none, num = 1
+    # The net contact force on each foot in the world frame (reduce = netforce gives the world axes:
+    # checked on a resting box on a 30° slope): legged_gym's stumble test compares its horizontal and
+    # vertical parts.
+    for leg in LEGS:
+        s = spec.add_sensor(
+            name=f"{leg}_foot_contact_force",
+            type=mujoco.mjtSensor.mjSENS_CONTACT,
+            objtype=mujoco.mjtObj.mjOBJ_GEOM,
+            objname=f"{leg}_foot_geom",
+        )
+        s.intprm = [2, 3, 1]  # data = force (bit 1), reduce = netforce, num = 1

@@ -33,6 +33,9 @@ DEFAULT_REWARD_SCALES: dict[str, float] = {
     "action_smoothness": -0.1,
     # Not in the paper's table, off by default: walk-these-ways' feet_clearance_cmd_linear (its scale -30).
     "feet_clearance": 0.0,
+    # Not in the paper's table, off by default: legged_gym's stumble penalty (feet_stumble, its scale 0),
+    # 1 for a step where any foot hits the side of a bump (see asmp_envs.tasks.locomotion.stumbling).
+    "feet_stumble": 0.0,
 }
 REWARD_COMBINATIONS = ("positive_exp", "sum", "clip")
 FRICTION_SOURCES = ("uniform", "robot", "type")
@@ -182,7 +185,9 @@ class TaskConfig:
             raise ValueError(f"unknown reward terms {sorted(unknown)}; known: {', '.join(DEFAULT_REWARD_SCALES)}")
         self.reward_scales = {**DEFAULT_REWARD_SCALES, **self.reward_scales}
         if not (math.isfinite(self.fall_penalty) and self.fall_penalty <= 0):
-            raise ValueError(f"fall_penalty is added to the reward of a fall: it must be finite and <= 0, got {self.fall_penalty}")
+            raise ValueError(
+                f"fall_penalty is added to the reward of a fall: it must be finite and <= 0, got {self.fall_penalty}"
+            )
         if self.reward_combination not in REWARD_COMBINATIONS:
             raise ValueError(
                 f"reward_combination must be one of {REWARD_COMBINATIONS}, got {self.reward_combination!r}"

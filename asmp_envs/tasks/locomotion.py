@@ -59,6 +59,13 @@ def _erf(x: np.ndarray) -> np.ndarray:
     return s * y
 
 
+def stumbling(foot_contact_force: np.ndarray) -> np.ndarray:
+    """(N, 4) bool from world-frame foot contact forces (N, 4, 3): horizontal > 5 x vertical
+    (legged_gym's stumble test; a foot off the ground has no force and does not stumble)."""
+    horizontal = np.linalg.norm(foot_contact_force[..., :2], axis=-1)
+    return horizontal > 5.0 * np.abs(foot_contact_force[..., 2])
+
+
 def _normal_cdf(x: np.ndarray, sigma: float) -> np.ndarray:
     return 0.5 * (1.0 + _erf(x / (sigma * math.sqrt(2.0))))
 
@@ -172,6 +179,7 @@ class Go1TerrainTask:
         )
         self._foot_vel = [s.sensor_slices[f"{leg}_foot_vel"] for leg in go1.LEGS]
         self._foot_pos = [s.sensor_slices[f"{leg}_foot_pos"] for leg in go1.LEGS]
+        self._foot_contact_force = [s.sensor_slices[f"{leg}_foot_contact_force"] for leg in go1.LEGS]
         self._collision_sensors = np.array(
             [s.sensor_slices[f"{b_}_contact"].start for b_ in go1.CONTACT_BODIES if "trunk" not in b_]
         )
@@ -542,6 +550,7 @@ class Go1TerrainTask:
             "foot_pos": foot_pos,
             "foot_vel": foot_vel,
             "foot_force": sd[:, self._touch],
+            "foot_contact_force": np.stack([sd[:, s] for s in self._foot_contact_force], axis=1),  # (N, 4, 3) world
         }
 
     def desired_contact(self, phase: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
@@ -586,6 +595,9 @@ class Go1TerrainTask:
             "action_rate": np.sum((self.action - self.last_action) ** 2, axis=1),
             "action_smoothness": np.sum((self.action - 2 * self.last_action + self.last_last_action) ** 2, axis=1),
             "feet_clearance": np.sum((1 - kappa) * (target_z - k["foot_pos"][..., 2]) ** 2, axis=1),
+            # legged_gym's _reward_stumble: a foot pushed sideways more than 5x as hard as it is held up,
+            # i.e. it hit the side of a bump rather than stood on it.
+            "feet_stumble": stumbling(k["foot_contact_force"]).any(axis=1).astype(float),
         }
 
     def _observe(self, ids: np.ndarray | None, k: dict | None = None) -> np.ndarray:

@@ -283,10 +283,13 @@ def type_frictions(ds: TraversalDataset) -> dict[str, float]:
 
 def run(
     train_sets: dict[str, Path], test: Path, out: Path, per_frame: int = 256, epochs: int = 20,
-    backbone: Path | None = None, max_yaw_rate: float | None = None,
+    backbone: Path | None = None, max_yaw_rate: float | None = None, labellers_only: bool = False,
 ) -> dict[str, Any]:  # fmt: skip
     """``backbone``: a backbone file for the feature rows (default: ``ConvBackbone`` random weights, seed 0).
-    ``max_yaw_rate`` (rad/s): label only where the robot walked nearly straight (``frame_labels``)."""
+    ``max_yaw_rate`` (rad/s): label only where the robot walked nearly straight (``frame_labels``).
+    ``labellers_only``: write only ``vision.json``'s rows and each labeller's prediction figure into ``out``
+    (no heads, no label overlay, no reference rows' figures: a second collection draw's folder; such a
+    folder cannot be scored again with ``rescore``)."""
     torch.set_num_threads(2)
     first = TraversalDataset(next(iter(train_sets.values())))
     test_ds = TraversalDataset(test, camera=first.camera)
@@ -309,16 +312,20 @@ def run(
             data = gather(ds, backbones, Path(scratch), per_frame, max_yaw_rate=max_yaw_rate)
             heads.update(_heads_of(name, i == 0, data, ds, result, epochs))
     out.mkdir(parents=True, exist_ok=True)
-    label_figure(first, out / "labels_overlay.png")
+    if not labellers_only:
+        label_figure(first, out / "labels_overlay.png")
     for name, (bb, head) in tqdm(heads.items(), desc="score"):
         model = FrictionModel(backbones[bb], head)
         row = score(model, test_ds, type_mus)
         row["overhead_rmse"] = score_overhead(model, views)
         row["overhead_over_robot_view"] = row["overhead_rmse"] / row["rmse"]
         result["rows"][name] = row
+        if labellers_only and name not in train_sets:
+            continue
         figure(model, test_ds, views, out / f"predictions_{name}.png", name)
-        note = f"head trained on {name} labels of {result['train_sets']}"
-        save_model(out / f"model_{name}.pt", head, conv_name if bb == "conv" else bb, note=note)
+        if not labellers_only:
+            note = f"head trained on {name} labels of {result['train_sets']}"
+            save_model(out / f"model_{name}.pt", head, conv_name if bb == "conv" else bb, note=note)
     result["inference_images_per_s_320x240"] = inference_speed(FrictionModel(backbones["conv"], heads["oracle"][1]))
     return result
 
@@ -351,6 +358,9 @@ def main(argv: list[str] | None = None) -> dict:
     p.add_argument("--label-max-yaw-rate", type=float, default=None,
                    help="rad/s: label only positions passed while the robot's mean yaw rate over the estimator's "
                         "history was at most this (default: every position, as the paper)")  # fmt: skip
+    p.add_argument("--labellers-only", action="store_true",
+                   help="write only vision.json and each labeller's prediction figure into --out (no heads: "
+                        "such a folder cannot be --rescore'd)")  # fmt: skip
     p.add_argument("--rescore", action="store_true",
                    help="score the heads saved in --out on --test again (no training), in vision.json")  # fmt: skip
     args = p.parse_args(argv)
@@ -367,7 +377,8 @@ def main(argv: list[str] | None = None) -> dict:
             raise SystemExit(f"--train takes name=dataset_dir, got {item!r}")
         name, path = item.split("=", 1)
         sets[name] = Path(path)
-    result = run(sets, args.test, args.out, args.per_frame, args.epochs, args.backbone, args.label_max_yaw_rate)
+    result = run(sets, args.test, args.out, args.per_frame, args.epochs, args.backbone, args.label_max_yaw_rate,
+                 labellers_only=args.labellers_only)  # fmt: skip
     result["command"] = recorded_command("asmp_envs.vision.evaluate", argv)
     (args.out / "vision.json").write_text(json.dumps(result, indent=2) + "\n")
     for name, row in result["rows"].items():
