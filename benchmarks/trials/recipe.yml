@@ -1998,3 +1998,145 @@ trials:
   what: the queue's active_joint_curriculum_anneal_s{seed}, then 1M steps of its last stage under the vision collection's commands with half the draws straight ahead, on 8 m tiles
   before: +10M passive_base_s{seed}, +5M active_joint_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
   walk_checks: 1000000
+# Against the falls: legged_gym's stumble penalty (feet_stumble, a foot pushed sideways more than 5x as hard
+# as it is held up). On the 4 cm world (1056 robots, --seed 777) the queue's mixed-stage runs of seed 2 stumbled
+# 0.016-0.017 times per robot and step and 0.12 in the second before a fall (benchmarks/results/asmp/recipe/
+# falls_4cm/*_curriculum_anneal_mixed8_s2.json): the falls are trips. The queue's
+# curriculum stage with the term at -1 in place of the queue's own, from the same run (anneal), then the queue's
+# curriculum_anneal and mixed stages unchanged, both partners alike; compared with the queue's mixed runs.
+- name: passive_stumble_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_anneal_s{seed}/ppo/ASMP-Go1-Passive-v0_1
+  steps: 3000000
+  stage: policy
+  scored: false
+  env_kwargs: &stumble_passive_policy
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - terrain_curriculum:True
+  - reward_scales:{'feet_stumble':-1.0}
+  what: the queue's passive_anneal_s{seed}, then its curriculum stage (3M, policy, terrain curriculum) with the stumble penalty at -1
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal
+  walk_checks: 1000000
+- name: active_stumble_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-Active-v0
+  partner: passive_stumble_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_anneal_s{seed}/ppo/ASMP-Go1-Active-v0_1
+  steps: 3000000
+  stage: policy
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - terrain_curriculum:True
+  - reward_scales:{'feet_stumble':-1.0}
+  what: the queue's active_anneal_s{seed}, then its curriculum stage (3M, policy, terrain curriculum) with the stumble penalty at -1
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal
+  walk_checks: 1000000
+- name: passive_stumble_anneal_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/recipe/runs/passive_stumble_s{seed}/ppo/ASMP-Go1-Passive-v0_1
+  steps: 2000000
+  stage: estimator
+  scored: false
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - reward_scales:{'feet_stumble':-1.0}
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  params: *est128_settle
+  what: passive_stumble_s{seed}, then the queue's curriculum_anneal stage (2M, settled fit, 128 steps)
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (stumble -1)
+  walk_checks: 1000000
+- name: active_stumble_anneal_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-Active-v0
+  partner: passive_stumble_anneal_s{seed}
+  warm_start: benchmarks/results/asmp/recipe/runs/active_stumble_s{seed}/ppo/ASMP-Go1-Active-v0_1
+  steps: 2000000
+  stage: estimator
+  scored: false
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - reward_scales:{'feet_stumble':-1.0}
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  params: *est128_settle
+  what: active_stumble_s{seed}, then the queue's curriculum_anneal stage (2M, settled fit, 128 steps)
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (stumble -1)
+  walk_checks: 1000000
+- name: passive_stumble_mixed_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/recipe/runs/passive_stumble_anneal_s{seed}/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - reward_scales:{'feet_stumble':-1.0}
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.5
+  params: *est128_settle
+  what: passive_stumble_anneal_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half straight, 8 m tiles)
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (stumble -1), +2M curriculum_anneal
+  walk_checks: 1000000
+- name: active_stumble_mixed_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-Active-v0
+  partner: passive_stumble_mixed_s{seed}
+  warm_start: benchmarks/results/asmp/recipe/runs/active_stumble_anneal_s{seed}/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - reward_scales:{'feet_stumble':-1.0}
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.5
+  params: *est128_settle
+  what: active_stumble_anneal_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half straight, 8 m tiles)
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (stumble -1), +2M curriculum_anneal
+  walk_checks: 1000000
