@@ -74,16 +74,18 @@ def falls_by_condition(rolls: list[Rollout], grid: EvaluationGrid) -> list[dict[
 def stumble_scores(rolls: list[Rollout], dt: float, window_s: float = 1.0) -> dict[str, float | None]:
     """Stumbling feet per robot and step (legged_gym's test) over the first episodes, and over the last
     ``window_s`` before each fall: whether the falls are trips. Empty where a rollout did not record them."""
-    if any(r.stumbles is None for r in rolls):
+    counts = [r.stumbles for r in rolls]
+    if any(c is None for c in counts):
         return {}
+    recorded = [c for c in counts if c is not None]
     alive = np.concatenate([r.alive.ravel() for r in rolls])
-    stumbles = np.concatenate([r.stumbles.ravel() for r in rolls]).astype(float)
+    stumbles = np.concatenate([c.ravel() for c in recorded]).astype(float)
     w = max(int(round(window_s / dt)), 1)
     before = []
-    for r in rolls:
+    for r, c in zip(rolls, recorded, strict=True):
         for i in np.flatnonzero(r.fell):
             t = int(r.alive[:, i].sum())  # the step it fell in is its last alive one
-            before.append(r.stumbles[max(t - w, 0) : t, i].mean())
+            before.append(c[max(t - w, 0) : t, i].mean())
     return {
         "stumbles_per_step": float(stumbles[alive].mean()),
         "stumbling_step_share": float((stumbles[alive] > 0).mean()),
