@@ -85,7 +85,9 @@ def table() -> str:
     stage_tags = [s["tag"] for s in schedule["stages"]]
     for path in sorted((paper / "estimation").glob("*_s[0-9]*.json")):
         label, seed = path.stem, path.stem.rsplit("_s", 1)[1]
-        if label in TRIALS:  # a recipe trial that the paper queue links to: its own row below
+        # a recipe trial under its own name, or a queue stage linked to one (runs/<label> is a link to
+        # recipe/runs/<trial>, the scoring a copy of the trial's): its own row below
+        if label in TRIALS or (paper / "runs" / label).is_symlink():
             continue
         tag = stage_tag(label, stage_tags)  # a stage: its partner's same stage
         partner = f"passive_{tag}_s{seed}" if tag else f"passive_s{seed}"

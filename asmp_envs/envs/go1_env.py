@@ -170,7 +170,7 @@ class Go1Env(gym.Env):
     |----------|---------|---------|
     | friction_range | (0.25, 3.0) | μ range per tile (> 0) |
     | friction_source | "uniform" | "uniform" (per tile), "robot" (one μ per robot, episode) or "type" |
-    | friction_redraw_s | None | s between redraws of a robot's μ in its episode (None: once; a given μ is kept); a (low, high) pair draws each interval from U(low, high) |
+    | friction_redraw_s | None | s between redraws of a robot's μ (None: once); (low, high): each ~ U(low, high) |
     | roughness_levels | None / id | bank of roughness amplitudes (m); None is flat |
     | terrain_curriculum | False | legged_gym's: columns banded by roughness, a level per robot (info terrain_level) |
     | curriculum_promote_m | 4.0 | m walked from the start that moves a robot up a level |
