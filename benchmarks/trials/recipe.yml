@@ -2140,3 +2140,194 @@ trials:
   what: active_stumble_anneal_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half straight, 8 m tiles)
   before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum (stumble -1), +2M curriculum_anneal
   walk_checks: 1000000
+# For goal 3 (Active-Roughness's own roughness loss at most 0.8x Passive-SE's): its policy stages freeze an
+# estimator that reads no roughness where they train (sampled commands on 2 m tiles: the offline fits found
+# R^2 -0.05 there, 0.13 at 1 m/s straight on 8 m tiles with sampled actions), so the roughness error it is
+# rewarded on carries little that its behaviour could change. A joint stage (policy and estimator learning
+# together, as the paper trains) at 1 m/s straight on 8 m tiles, from the queue's mixed runs, then the queue's
+# mixed stage again for the estimator under the vision commands; both partners alike.
+- name: passive_rjoint_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/recipe/runs/passive_curriculum_anneal_mixed8_s{seed}/ppo/ASMP-Go1-Passive-v0_1
+  steps: 3000000
+  scored: false
+  env_kwargs: &rjoint_passive
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  params: *est128_settle
+  what: the queue's passive_curriculum_anneal_mixed8_s{seed}, then 3M steps of a joint stage (policy and estimator) at 1 m/s straight on 8 m tiles
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal, +1M mixed
+  walk_checks: 1000000
+- name: active_roughness_rjoint_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_rjoint_s{seed}
+  warm_start: benchmarks/results/asmp/recipe/runs/active_roughness_curriculum_anneal_mixed8_s{seed}/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 3000000
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  params: *est128_settle
+  what: the queue's active_roughness_curriculum_anneal_mixed8_s{seed}, then 3M steps of a joint stage (policy and estimator) at 1 m/s straight on 8 m tiles
+  before: +10M passive_base_s{seed}, +5M active_roughness_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal, +1M mixed
+  walk_checks: 1000000
+- name: passive_rjoint_mixed_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/recipe/runs/passive_rjoint_s{seed}/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.5
+  params: *est128_settle
+  what: passive_rjoint_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half straight, 8 m tiles)
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal, +1M mixed, +3M joint (1 m/s straight, 8 m)
+  walk_checks: 1000000
+- name: active_roughness_rjoint_mixed_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_rjoint_mixed_s{seed}
+  warm_start: benchmarks/results/asmp/recipe/runs/active_roughness_rjoint_s{seed}/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.5
+  params: *est128_settle
+  what: active_roughness_rjoint_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half straight, 8 m tiles)
+  before: +10M passive_base_s{seed}, +5M active_roughness_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal, +1M mixed, +3M joint (1 m/s straight, 8 m)
+  walk_checks: 1000000
+# Goal 1 on seed 0: the queue's curriculum_anneal stage (1 m/s straight) gave Active-SE 0.45x its partner's
+# friction loss on seed 0, the mixed stage after it (half the command draws straight) 0.51x. The mixed stage
+# with three quarters of the draws straight ahead, Active-SE and its partner alike.
+- name: passive_mixed8s75_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_anneal_s{seed}/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.75
+  params: *est128_settle
+  what: the queue's passive_curriculum_anneal_s{seed}, then its mixed stage (1M, 8 m tiles) with three quarters of the command draws straight ahead (not half)
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
+- name: active_mixed8s75_s{seed}
+  seeds: [0, 1, 2]
+  env: ASMP-Go1-Active-v0
+  partner: passive_mixed8s75_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_anneal_s{seed}/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.75
+  params: *est128_settle
+  what: the queue's active_curriculum_anneal_s{seed}, then its mixed stage (1M, 8 m tiles) with three quarters of the command draws straight ahead (not half)
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
+# The spread of a stage run: the queue's mixed stage of seed 0 again, both partners, the same commands but the
+# training seed (100), so that a change of a ratio by a lever can be set against a rerun's.
+- name: passive_mixed8_s0_stageseed100
+  seed: 100
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_anneal_s0/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.5
+  params: *est128_settle
+  what: passive_curriculum_anneal_mixed8_s0 trained again with training seed 100 (the spread of a stage run)
+  before: +10M passive_base_s0, +5M passive_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
+- name: active_mixed8_s0_stageseed100
+  seed: 100
+  env: ASMP-Go1-Active-v0
+  partner: passive_mixed8_s0_stageseed100
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_anneal_s0/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *mixed8_active_kwargs
+  params: *est128_settle
+  what: active_curriculum_anneal_mixed8_s0 trained again with training seed 100 (the spread of a stage run)
+  before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
