@@ -2331,3 +2331,31 @@ trials:
   what: active_curriculum_anneal_mixed8_s0 trained again with training seed 100 (the spread of a stage run)
   before: +10M passive_base_s0, +5M active_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
   walk_checks: 1000000
+- name: active_roughness_mixed8_s0_stageseed100
+  seed: 100
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_mixed8_s0_stageseed100
+  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_curriculum_anneal_s0/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *mixed8_active_kwargs
+  params: *est128_settle
+  what: active_roughness_curriculum_anneal_mixed8_s0 trained again with training seed 100 (the spread of a stage run)
+  before: +10M passive_base_s0, +5M active_roughness_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
+- name: active_joint_mixed8_s0_stageseed100
+  seed: 100
+  env: ASMP-Go1-ActiveJoint-v0
+  partner: passive_mixed8_s0_stageseed100
+  warm_start: benchmarks/results/asmp/paper/runs/active_joint_curriculum_anneal_s0/ppo/ASMP-Go1-ActiveJoint-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *mixed8_active_kwargs
+  params: *est128_settle
+  what: active_joint_curriculum_anneal_mixed8_s0 trained again with training seed 100 (the spread of a stage run)
+  before: +10M passive_base_s0, +5M active_joint_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
