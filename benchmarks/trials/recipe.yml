@@ -2359,3 +2359,41 @@ trials:
   what: active_joint_curriculum_anneal_mixed8_s0 trained again with training seed 100 (the spread of a stage run)
   before: +10M passive_base_s0, +5M active_joint_s0, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
   walk_checks: 1000000
+- name: passive_mixed8_s2_stageseed100
+  seed: 100
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_anneal_s2/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.5
+  params: *est128_settle
+  what: passive_curriculum_anneal_mixed8_s2 trained again with training seed 100 (the spread of a stage run)
+  before: +10M passive_base_s2, +5M passive_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
+- name: active_mixed8_s2_stageseed100
+  seed: 100
+  env: ASMP-Go1-Active-v0
+  partner: passive_mixed8_s2_stageseed100
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_anneal_s2/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs: *mixed8_active_kwargs
+  params: *est128_settle
+  what: active_curriculum_anneal_mixed8_s2 trained again with training seed 100 (the spread of a stage run)
+  before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
+  walk_checks: 1000000
