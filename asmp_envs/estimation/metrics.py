@@ -74,10 +74,9 @@ def falls_by_condition(rolls: list[Rollout], grid: EvaluationGrid) -> list[dict[
 def stumble_scores(rolls: list[Rollout], dt: float, window_s: float = 1.0) -> dict[str, float | None]:
     """Stumbling feet per robot and step (legged_gym's test) over the first episodes, and over the last
     ``window_s`` before each fall: whether the falls are trips. Empty where a rollout did not record them."""
-    counts = [r.stumbles for r in rolls]
-    if any(c is None for c in counts):
+    recorded = [r.stumbles for r in rolls if r.stumbles is not None]
+    if len(recorded) < len(rolls):
         return {}
-    recorded = [c for c in counts if c is not None]
     alive = np.concatenate([r.alive.ravel() for r in rolls])
     stumbles = np.concatenate([c.ravel() for c in recorded]).astype(float)
     w = max(int(round(window_s / dt)), 1)
