@@ -17,11 +17,16 @@ is not evaluated again, and an interrupted training resumes from its newest chec
 trial is kept in ``benchmarks/results/asmp/recipe/runs/<name>/`` (committed: the log folders may not
 outlive a session), and a trial that warm-starts from a kept one starts from there. Training
 minutes and steps go to ``benchmarks/results/asmp/recipe/trials.json``.
+
+A trial compared with a run of the paper queue (``paper/<run>``) keeps that partner's grid scores as
+they were when it was scored (``estimation/partners/<trial>.json``): the queue replaces its scoring
+files when a stage is run again, and the table's ratios would otherwise change under the row.
 """
 
 from __future__ import annotations
 
 import argparse
+import hashlib
 import json
 import shlex
 from pathlib import Path
@@ -45,10 +50,44 @@ SETUP_ROWS = {
 }
 
 
+PINNED = OUT / "estimation" / "partners"
+
+
+def paper_scoring(partner: str) -> Path:
+    """The scoring file of a run of benchmarks/asmp_paper.py, named ``paper/<run>``."""
+    return ROOT / PAPER_RUNS.parent / "estimation" / f"{partner.removeprefix('paper/')}.json"
+
+
+def grid_scores(scoring: dict) -> dict:
+    """The grid's numbers a row divides by: every scalar of the on-policy and the refit grid score."""
+    return {
+        measure: {"grid": {k: v for k, v in scoring[measure]["grid"].items() if isinstance(v, (int, float))}}
+        for measure in ("on_policy", "refit")
+    }
+
+
+def pin_partner(trial: str, partner: str) -> Path | None:
+    """Keep a ``paper/*`` partner's grid scores beside ``trial``'s scoring, once (the first time both
+    exist): what the trial was compared with when it was scored."""
+    pinned, source = PINNED / f"{trial}.json", paper_scoring(partner)
+    if pinned.is_file() or not (OUT / "estimation" / f"{trial}.json").is_file() or not source.is_file():
+        return None
+    text = source.read_text()
+    record = {
+        "partner": partner,
+        "source": source.relative_to(ROOT).as_posix(),
+        "source_sha256": hashlib.sha256(text.encode()).hexdigest(),
+        **grid_scores(json.loads(text)),
+    }
+    PINNED.mkdir(parents=True, exist_ok=True)
+    pinned.write_text(json.dumps(record, indent=1) + "\n")
+    return pinned
+
+
 def _row(name: str, label: str, partner: str, what: str, folder: Path, steps: str, minutes: str) -> str | None:
     path, ref_path = folder / f"{label}.json", folder / f"{partner}.json"
-    if partner.startswith("paper/"):  # a run of benchmarks/asmp_paper.py
-        ref_path = ROOT / PAPER_RUNS.parent / "estimation" / f"{partner.removeprefix('paper/')}.json"
+    if partner.startswith("paper/"):  # a run of benchmarks/asmp_paper.py, as it was when the trial was scored
+        ref_path = PINNED / f"{label}.json" if (PINNED / f"{label}.json").is_file() else paper_scoring(partner)
     if not path.is_file() or not ref_path.is_file():
         return None
     r, ref = json.loads(path.read_text()), json.loads(ref_path.read_text())
@@ -125,6 +164,9 @@ def main(argv: list[str] | None = None) -> None:
         print(table())
     else:
         run([TRIALS[name] for name in args.trials], among=list(TRIALS.values()))
+        for name in args.trials:
+            if TRIALS[name].partner.startswith("paper/"):
+                pin_partner(name, TRIALS[name].partner)
         print(table())
 
 

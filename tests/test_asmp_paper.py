@@ -289,3 +289,35 @@ def test_every_queue_run_linked_to_a_recipe_trial_ran_the_queues_command_but_for
         assert trial in recipe_log, f"{link.name} links {trial}, which recipe/trials.json does not record"
         queue = ["python", *experiments.resolved(by_name[link.name], runs).command()]
         assert comparable(shlex.split(recipe_log[trial]["command"])) == comparable(queue), link.name
+
+
+def test_a_trial_is_divided_by_its_paper_partner_as_scored_then_not_as_the_queue_rescored_it(tmp_path, monkeypatch):
+    def scoring(loss: float) -> dict:
+        grid = {"friction_loss": loss, "spearman_mu": 0.9, "mean_speed_error": 0.05, "falls_at_mu_ge_0.5": 1,
+                "robots": 8, "torque_penalty": -1.0, "foot_slip_speed": 0.1, "by_roughness": {"0": {}}}  # fmt: skip
+        return {"on_policy": {"grid": grid}, "refit": {"grid": dict(grid, friction_loss=loss / 2)}}
+
+    out = tmp_path / "recipe"
+    monkeypatch.setattr(asmp_recipe, "ROOT", tmp_path)
+    monkeypatch.setattr(asmp_recipe, "OUT", out)
+    monkeypatch.setattr(asmp_recipe, "PINNED", out / "estimation" / "partners")
+    partner = tmp_path / asmp_recipe.PAPER_RUNS.parent / "estimation" / "passive_x_s0.json"
+    partner.parent.mkdir(parents=True)
+    partner.write_text(json.dumps(scoring(0.2)))
+    (out / "estimation").mkdir(parents=True)
+    assert asmp_recipe.pin_partner("trial", "paper/passive_x_s0") is None  # the trial is not scored yet
+    (out / "estimation" / "trial.json").write_text(json.dumps(scoring(0.1)))
+
+    def row() -> list[str]:
+        line = asmp_recipe._row("trial", "trial", "paper/passive_x_s0", "", out / "estimation", "1M", "1")
+        return [c.strip() for c in line.split("|")]
+
+    assert row()[6:8] == ["0.50 (0.100)", "0.50 (0.050)"]  # not pinned: the partner's file as it is
+    pinned = asmp_recipe.pin_partner("trial", "paper/passive_x_s0")
+    record = json.loads(pinned.read_text())
+    assert record["on_policy"]["grid"]["friction_loss"] == 0.2 and "by_roughness" not in record["on_policy"]["grid"]
+    partner.write_text(json.dumps(scoring(0.4)))  # the queue runs that stage again
+    assert asmp_recipe.pin_partner("trial", "paper/passive_x_s0") is None  # pinned once
+    assert row()[6:8] == ["0.50 (0.100)", "0.50 (0.050)"]  # still against the partner it was scored with
+    pinned.unlink()
+    assert row()[6:8] == ["0.25 (0.100)", "0.25 (0.050)"]
