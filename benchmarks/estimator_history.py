@@ -5,9 +5,10 @@
         active_critic_robot_w3 --out benchmarks/results/asmp/estimator_history
 
 For each agent: its rollouts on ``zoo.evaluate_estimation``'s constant-μ grid, then a fresh
-estimator per history length H (default 1, 5, 10, 20 and 30 observations, i.e. 0.02–0.6 s; at
-most the agent's own 30, so that every H is scored on the same steps), fitted and scored as that
-command's refit measure is (``asmp_envs.estimation.evaluation.history_ablation``). The policies
+estimator per history length H (default 1, 5, 10, 20 and 30 observations, i.e. 0.02–0.6 s; H may
+exceed the agent's own 30, and every H is scored on the same steps, those with the longest H's
+observations behind them), fitted and scored as that command's refit measure is
+(``asmp_envs.estimation.evaluation.history_ablation``). The policies
 are not retrained per H: this measures how much of the past the estimate needs from a given
 behaviour. Writes ``<out>/estimator_history.json`` and ``.png``; a label already in the JSON is
 reused unless ``--force``.

@@ -193,18 +193,22 @@ def test_foot_slip_counts_only_feet_in_contact():
     np.testing.assert_allclose(out, [[0.3, 0.0, nan, nan]])
 
 
-def test_history_ablation_refits_every_length_on_the_same_steps_and_refuses_longer_ones():
+def test_history_ablation_refits_every_length_on_the_same_steps_even_beyond_the_agents_own():
     from asmp_envs.estimation.evaluation import history_ablation
 
-    agent = StandingAgent()
+    agent = StandingAgent()  # its own estimator sees 5 observations
     grid = EvaluationGrid(frictions=(0.5, 2.0), roughness=(0.0,), robots=10, seconds=0.4, tiled=False)
-    result = history_ablation(agent, grid, (1, 3, 5), show_progress=False, max_epochs=2, stride=1)
-    assert list(result["lengths"]) == ["1", "3", "5"] and result["agent_history_length"] == 5
+    result = history_ablation(agent, grid, (1, 3, 8), show_progress=False, max_epochs=2, stride=1)
+    assert list(result["lengths"]) == ["1", "3", "8"] and result["agent_history_length"] == 5
+    assert result["scored_from_step"] == 7
     samples = {r["samples"] for r in result["lengths"].values()}
-    assert len(samples) == 1 and samples.pop() > 0  # every length scored on the same held-out steps
+    # every length scored on the same steps 7..19 of the 4 held-out robots (of 2 cells x 10)
+    assert samples == {4 * 13}
     assert all(np.isfinite(r["friction_loss"]) for r in result["lengths"].values())
-    with pytest.raises(ValueError, match="1..5"):
-        history_ablation(agent, grid, (3, 6), show_progress=False)
+    with pytest.raises(ValueError, match="longer than the grid's 20-step episode"):
+        history_ablation(agent, grid, (3, 21), show_progress=False)
+    with pytest.raises(ValueError, match=">= 1"):
+        history_ablation(agent, grid, (0, 3), show_progress=False)
 
 
 def test_resensing_metrics_time_entries_and_convergence():

@@ -32,6 +32,7 @@ Units and conventions (written into every result):
 
 from __future__ import annotations
 
+import dataclasses
 import time
 from typing import Any
 
@@ -123,15 +124,26 @@ def history_ablation(
 ) -> dict[str, Any]:
     """The estimator's history length, on one frozen behaviour: for every H in ``lengths`` a fresh
     estimator that sees the last H observations is fitted and scored as the refit measure is, on
-    the same rollouts of ``agent`` on ``grid`` and the same scored steps (so H is at most the
-    agent's own history length: those are the steps that have it)."""
-    h = agent.estimator.history_length
-    bad = [n for n in lengths if not 1 <= n <= h]
-    if bad:
-        raise ValueError(f"history lengths {bad}: each must be in 1..{h}, the agent's own history length")
+    the same rollouts of ``agent`` on ``grid``. H may exceed the agent's own history length (the
+    rollouts keep every observation); every H is scored on the same steps, those with the longest
+    H's observations of the episode behind them, so the first ``max(lengths) - 1`` steps of each
+    episode are left out of every score."""
+    bad = [n for n in lengths if n < 1]
+    if bad or not lengths:
+        raise ValueError(f"history lengths {list(lengths)}: give at least one, each >= 1")
+    longest = max(lengths)
     worlds: list[float | None] = list(grid.roughness) + ([None] if grid.tiled else [])
-    rollouts = [rollout(agent, grid, r, show_progress) for r in worlds]
-    result: dict[str, Any] = {"grid": grid.to_dict(), "agent_history_length": h, "lengths": {}}
+    rollouts = []
+    for r in worlds:
+        data = rollout(agent, grid, r, show_progress)
+        if longest > len(data.valid):
+            raise ValueError(f"history length {longest} is longer than the grid's {len(data.valid)}-step episode")
+        late = (np.arange(len(data.valid)) >= longest - 1)[:, None]
+        rollouts.append(dataclasses.replace(data, valid=data.valid & late))
+    result: dict[str, Any] = {
+        "grid": grid.to_dict(), "agent_history_length": agent.estimator.history_length,
+        "scored_from_step": longest - 1, "lengths": {},
+    }  # fmt: skip
     for n in lengths:
         fit = refit(rollouts, n, agent.estimator.hidden_sizes, show_progress=show_progress, **refit_kwargs)
         keys = ("friction_loss", "roughness_loss", "r2_friction", "r2_roughness", "spearman_mu", "samples")
