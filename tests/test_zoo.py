@@ -13,7 +13,7 @@ import torch
 
 from asmp_envs.agents import weights_sha256
 from asmp_envs.estimation.estimator import load_checkpoint
-from tests.conftest import ROOT, TINY, TINY_KWARGS, run, subprocess_env, tiny_hook
+from tests.conftest import ROOT, TINY, TINY_KWARGS, TINY_PARAMS, run, subprocess_env, tiny_hook
 
 
 def run_refused(args: list[str], cwd: Path) -> str:
@@ -189,6 +189,33 @@ def test_warm_start_takes_policy_normalisation_and_estimator_of_another_variant(
     base = ["--algo", "ppo", "--env", "ASMP-Go1-NoSE-v0", "-n", "512", "-f", "logs", "--eval-freq", "-1", *TINY]
     out = run_refused([*base, "--warm-start", str(active_run)], tmp_path)
     assert "--warm-start" in out and "ASMP-Go1-Active-v0" in out
+
+
+@pytest.mark.slow
+def test_an_estimator_stage_with_a_fresh_estimator_of_another_history_keeps_the_policy(active_run, tmp_path):
+    from stable_baselines3 import PPO
+
+    from asmp_envs.agents import load_agent
+
+    kwargs = ["--env-kwargs", *TINY_KWARGS, "history_length:45"]
+    run_dir = train(tmp_path, "ASMP-Go1-Active-v0", steps=1024,
+                    extra=["--warm-start", str(active_run), "--fresh-estimator", "--stage", "estimator",
+                           "--deterministic-rollouts", *kwargs])  # fmt: skip
+    report = json.loads((run_dir / "warm_start.json").read_text())
+    assert any("--fresh-estimator" in t and "45 observations" in t and "30" in t for t in report["taken"])
+    src, new = PPO.load(active_run / "ASMP-Go1-Active-v0.zip"), PPO.load(run_dir / "ASMP-Go1-Active-v0.zip")
+    for (k, a), b in zip(src.policy.state_dict().items(), new.policy.state_dict().values(), strict=True):
+        torch.testing.assert_close(a, b, rtol=0, atol=0, msg=k)
+    est = load_checkpoint(run_dir / "estimator.pt")
+    assert est["metadata"]["history_length"] == 45 and est["extra"]["num_updates"] > 0
+    agent = load_agent(run_dir)  # loads with its own history length
+    assert agent.estimation.history_length == 45 and agent.estimator.history_length == 45
+    # without the flag the shapes are refused, and the flag alone (no warm start) is refused
+    base = ["--algo", "ppo", "--env", "ASMP-Go1-Active-v0", "-n", "512", "-f", "logs", "--eval-freq", "-1"]
+    out = run_refused([*base, "--warm-start", str(active_run), *kwargs, "-params", *TINY_PARAMS], tmp_path)
+    assert "history_length" in out
+    out = run_refused([*base, "--fresh-estimator", *TINY], tmp_path)
+    assert "--fresh-estimator needs --warm-start" in out
 
 
 @pytest.mark.slow

@@ -82,13 +82,14 @@ class ASMPExperimentManager(ExperimentManager):
     stage: str | None = None  # one of STAGES (zoo.train --stage), None: policy and estimator both learn
     deterministic_rollouts: bool = False  # zoo.train --deterministic-rollouts (with --stage estimator only)
     estimator_lr_schedule: str | None = None  # zoo.train --estimator-lr-schedule; None: the config's
+    fresh_estimator: bool = False  # zoo.train --fresh-estimator: the warm start leaves the estimator out
 
     def setup_experiment(self):
         Path(self.save_path).mkdir(parents=True, exist_ok=True)
         set_mujoco_log_file(Path(self.save_path) / "MUJOCO_LOG.TXT")  # not the current folder
         result = super().setup_experiment()
         if result is not None and self.warm_start is not None:
-            report = warm_start(result[0], self.warm_start)
+            report = warm_start(result[0], self.warm_start, fresh_estimator=self.fresh_estimator)
             (Path(self.save_path) / "warm_start.json").write_text(json.dumps(report, indent=2) + "\n")
             print("Warm start: " + report["summary"])
         if result is not None and self.stage is not None:
@@ -246,9 +247,11 @@ def sample_batched_ppo_params(trial, robots: int) -> dict[str, Any]:
     }
 
 
-def warm_start(model: BaseAlgorithm, run_dir: str | Path) -> dict[str, Any]:
+def warm_start(model: BaseAlgorithm, run_dir: str | Path, fresh_estimator: bool = False) -> dict[str, Any]:
     """Copy a trained run's policy and value weights, observation and return normalisation and
     estimator weights into a freshly built model and its env; report what was taken.
+    ``fresh_estimator``: leave the estimator as this run built it (initialised afresh, e.g. with
+    another history length) and take the rest.
 
     Not taken, on purpose: the step count, the learning-rate schedule and the optimisers' state
     (the new run starts at step 0 with its own settings). Refused with a message when the two
@@ -285,7 +288,15 @@ def warm_start(model: BaseAlgorithm, run_dir: str | Path) -> dict[str, Any]:
         norm.obs_rms, norm.ret_rms = saved.obs_rms, saved.ret_rms
         taken.append(f"observation and return normalisation ({saved.obs_rms.count:.0f} samples, {vn_path.name})")
     est_env = find_estimator_env(env) if has_estimator_env(env) else None
-    if est_env is not None and source.estimator is not None and source.estimation is not None:
+    if fresh_estimator:
+        if est_env is None:
+            raise SystemExit("--fresh-estimator: this run has no estimator (it needs an ASMP-Go1-* id with one)")
+        old = f"{source.estimator.history_length} observations" if source.estimator is not None else "none"
+        taken.append(
+            f"no estimator (--fresh-estimator: this run's, of {est_env.estimator.history_length} observations, "
+            f"starts from initialisation; the source's: {old})"
+        )
+    elif est_env is not None and source.estimator is not None and source.estimation is not None:
         # variant and reward targets may differ (that is the point); what shapes the estimator must not
         variant, targets = source.estimation.variant, source.estimation.targets
         check_compatible(source.estimator.metadata(variant, targets), est_env.estimator.metadata(variant, targets))

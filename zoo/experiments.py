@@ -53,6 +53,7 @@ class Trial:
     stage: str | None = None  # zoo.train --stage: estimator (policy frozen) or policy (estimator frozen)
     deterministic_rollouts: bool = False  # zoo.train --deterministic-rollouts (an estimator stage only)
     estimator_lr_schedule: str | None = None  # zoo.train --estimator-lr-schedule (None: the config's)
+    fresh_estimator: bool = False  # zoo.train --fresh-estimator (with a warm start)
     scored: bool = True  # scored by zoo.evaluate_estimation once trained
 
     @property
@@ -78,6 +79,8 @@ class Trial:
             cmd += ["--deterministic-rollouts"]
         if self.estimator_lr_schedule:
             cmd += ["--estimator-lr-schedule", self.estimator_lr_schedule]
+        if self.fresh_estimator:
+            cmd += ["--fresh-estimator"]
         if self.env_kwargs:
             cmd += ["--env-kwargs", *self.env_kwargs]
         if self.params:
@@ -166,7 +169,7 @@ def train(trial: Trial) -> None:
     ckpt = latest_checkpoint(trial.run_dir) if trial.run_dir.is_dir() else None
     if ckpt is not None:  # go on from the checkpoint in a new run folder; the lr schedule restarts
         done = int(ckpt.stem.split("_")[2])
-        cmd = [c for c in cmd if c not in ("--warm-start", trial.warm_start)]
+        cmd = [c for c in cmd if c not in ("--warm-start", trial.warm_start, "--fresh-estimator")]
         cmd[cmd.index("-n") + 1] = str(trial.steps - done)
         cmd += ["-i", str(ckpt)]
         print(f"{trial.name}: resuming from {ckpt}")

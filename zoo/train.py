@@ -26,6 +26,9 @@ makes the frozen policy act with its mean action, as every evaluation does, so t
 learns from the histories it will be scored and used on. ``--estimator-lr-schedule linear`` decays
 the estimator's Adam step size to 0 over the run (``constant``, the default, keeps the config's),
 so that the estimator a run ends with is not the last step of a noisy walk.
+``--fresh-estimator`` (with ``--warm-start``) takes the source's policy and normalisation but not its
+estimator: the run's own starts from initialisation, so that an estimator stage can train one of
+another shape (``--env-kwargs history_length:120``) under a frozen policy.
 ``--walk-checks N`` runs ``zoo.walk_check`` every N env steps (64 held-out robots at 1 m/s: speed
 error, falls, estimate error) into ``<run>/walk_checks.json``, carried over by ``-i``.
 """
@@ -112,6 +115,11 @@ def build_argv(argv: list[str]) -> list[str]:
             raise SystemExit(f"--warm-start: run folder {source} does not exist")
         _remove(argv, "--warm-start")
         ASMPExperimentManager.warm_start = source
+    ASMPExperimentManager.fresh_estimator = "--fresh-estimator" in argv
+    if ASMPExperimentManager.fresh_estimator:
+        if ASMPExperimentManager.warm_start is None:
+            raise SystemExit("--fresh-estimator needs --warm-start: it leaves the source's estimator out of the start")
+        argv.remove("--fresh-estimator")
     ASMPExperimentManager.stage = None
     if _has(argv, "--stage"):
         stage = _value(argv, "--stage")
