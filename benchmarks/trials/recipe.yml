@@ -2397,3 +2397,225 @@ trials:
   what: active_curriculum_anneal_mixed8_s2 trained again with training seed 100 (the spread of a stage run)
   before: +10M passive_base_s2, +5M active_s2, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M curriculum_anneal
   walk_checks: 1000000
+# An estimator of 60 observations (1.2 s) in place of 30 in the last two stages (goals 1 and 3). On the grid's
+# frozen behaviours of the queue's mixed-stage runs of seed 0, a fresh estimator fitted on the grid's worlds
+# (benchmarks/estimator_history.py, into benchmarks/results/asmp/estimator_history_long/) reads both parameters
+# better the more of the past it sees, for every variant: H 30 -> 60 -> 120, friction refit Passive-SE 0.045 ->
+# 0.036 -> 0.026, Active-SE 0.020 -> 0.015 -> 0.010; roughness Passive-SE 0.035 -> 0.029 -> 0.024,
+# Active-Roughness 0.024 -> 0.019 -> 0.015. 60, not 120: with μ redrawn every 2 s (100 steps) a 120-step history
+# always straddles a redraw, and re-sensing asks for the tile's μ 1 s after entering it. The queue's
+# curriculum_anneal stage from its curriculum runs, with the estimator started afresh (zoo.train
+# --fresh-estimator; the policy frozen, as in every estimator stage), then its mixed stage, both with
+# history_length 60, every staged variant alike; settle_steps stays 30.
+- name: passive_h60_s{seed}
+  seeds: [0]
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s{seed}/ppo/ASMP-Go1-Passive-v0_1
+  steps: 2000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  fresh_estimator: true
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - history_length:60
+  params: *est128_settle
+  what: the queue's passive_curriculum_s{seed}, then its curriculum_anneal stage (2M, settled 128-step fit) with a fresh estimator of 60 observations
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  walk_checks: 1000000
+- name: passive_h60_mixed_s{seed}
+  seeds: [0]
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/recipe/runs/passive_h60_s{seed}/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.5
+  - history_length:60
+  params: *est128_settle
+  what: passive_h60_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half the draws straight, 8 m tiles) with the estimator of 60 observations
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M h60
+  walk_checks: 1000000
+- name: active_h60_s{seed}
+  seeds: [0]
+  env: ASMP-Go1-Active-v0
+  partner: passive_h60_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s{seed}/ppo/ASMP-Go1-Active-v0_1
+  steps: 2000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  fresh_estimator: true
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - history_length:60
+  params: *est128_settle
+  what: the queue's active_curriculum_s{seed}, then its curriculum_anneal stage (2M, settled 128-step fit) with a fresh estimator of 60 observations
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  walk_checks: 1000000
+- name: active_h60_mixed_s{seed}
+  seeds: [0]
+  env: ASMP-Go1-Active-v0
+  partner: passive_h60_mixed_s{seed}
+  warm_start: benchmarks/results/asmp/recipe/runs/active_h60_s{seed}/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.5
+  - history_length:60
+  params: *est128_settle
+  what: active_h60_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half the draws straight, 8 m tiles) with the estimator of 60 observations
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M h60
+  walk_checks: 1000000
+- name: active_roughness_h60_s{seed}
+  seeds: [0]
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_h60_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_curriculum_s{seed}/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 2000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  fresh_estimator: true
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - history_length:60
+  params: *est128_settle
+  what: the queue's active_roughness_curriculum_s{seed}, then its curriculum_anneal stage (2M, settled 128-step fit) with a fresh estimator of 60 observations
+  before: +10M passive_base_s{seed}, +5M active_roughness_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  walk_checks: 1000000
+- name: active_roughness_h60_mixed_s{seed}
+  seeds: [0]
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_h60_mixed_s{seed}
+  warm_start: benchmarks/results/asmp/recipe/runs/active_roughness_h60_s{seed}/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.5
+  - history_length:60
+  params: *est128_settle
+  what: active_roughness_h60_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half the draws straight, 8 m tiles) with the estimator of 60 observations
+  before: +10M passive_base_s{seed}, +5M active_roughness_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M h60
+  walk_checks: 1000000
+- name: active_joint_h60_s{seed}
+  seeds: [0]
+  env: ASMP-Go1-ActiveJoint-v0
+  partner: passive_h60_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_joint_curriculum_s{seed}/ppo/ASMP-Go1-ActiveJoint-v0_1
+  steps: 2000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  fresh_estimator: true
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - history_length:60
+  params: *est128_settle
+  what: the queue's active_joint_curriculum_s{seed}, then its curriculum_anneal stage (2M, settled 128-step fit) with a fresh estimator of 60 observations
+  before: +10M passive_base_s{seed}, +5M active_joint_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  walk_checks: 1000000
+- name: active_joint_h60_mixed_s{seed}
+  seeds: [0]
+  env: ASMP-Go1-ActiveJoint-v0
+  partner: passive_h60_mixed_s{seed}
+  warm_start: benchmarks/results/asmp/recipe/runs/active_joint_h60_s{seed}/ppo/ASMP-Go1-ActiveJoint-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.5
+  - history_length:60
+  params: *est128_settle
+  what: active_joint_h60_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half the draws straight, 8 m tiles) with the estimator of 60 observations
+  before: +10M passive_base_s{seed}, +5M active_joint_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M h60
+  walk_checks: 1000000
