@@ -234,6 +234,23 @@ def test_estimator_outputs_layout():
     assert Estimator(30)(x).shape == (3, 7)
 
 
+@pytest.mark.parametrize("hidden", [(32, 16), ()])
+def test_a_widened_estimator_gives_the_same_estimates_whatever_the_older_observations(hidden):
+    from asmp_envs.estimation.estimator import widened
+
+    torch.manual_seed(0)
+    source = Estimator(10, hidden)
+    wide = widened(source, 25)
+    assert wide.history_length == 25 and wide.hidden_sizes == source.hidden_sizes
+    history = torch.randn(6, 25, 47)
+    torch.testing.assert_close(wide(history), source(history[:, 15:]))
+    history[:, :15] = torch.randn(6, 15, 47) * 10  # other older observations: the same estimates to start
+    torch.testing.assert_close(wide(history), source(history[:, 15:]))
+    assert widened(source, 10) is not source  # the same length: a copy
+    with pytest.raises(ValueError, match="longer history only"):
+        widened(source, 5)
+
+
 def test_oracle_variant_observes_the_true_parameters():
     cfg = EstimationConfig("oracle", ("friction", "roughness"))
     env = EstimatorVecEnv(Go1SB3VecEnv(4, seed=0, episode_length_s=0.2, **SMALL), cfg, Estimator(30))

@@ -210,12 +210,32 @@ def test_an_estimator_stage_with_a_fresh_estimator_of_another_history_keeps_the_
     assert est["metadata"]["history_length"] == 45 and est["extra"]["num_updates"] > 0
     agent = load_agent(run_dir)  # loads with its own history length
     assert agent.estimation.history_length == 45 and agent.estimator.history_length == 45
-    # without the flag the shapes are refused, and the flag alone (no warm start) is refused
+    # without the flag a shorter history is refused, and the flag alone (no warm start) is refused
     base = ["--algo", "ppo", "--env", "ASMP-Go1-Active-v0", "-n", "512", "-f", "logs", "--eval-freq", "-1"]
-    out = run_refused([*base, "--warm-start", str(active_run), *kwargs, "-params", *TINY_PARAMS], tmp_path)
+    short = ["--env-kwargs", *TINY_KWARGS, "history_length:20", "-params", *TINY_PARAMS]
+    out = run_refused([*base, "--warm-start", str(active_run), *short], tmp_path)
     assert "history_length" in out
     out = run_refused([*base, "--fresh-estimator", *TINY], tmp_path)
     assert "--fresh-estimator needs --warm-start" in out
+
+
+@pytest.mark.slow
+def test_a_warm_start_to_a_longer_history_widens_the_sources_estimator(active_run, tmp_path):
+    from asmp_envs.agents import load_agent
+
+    # learning rates 0: the new run ends with the estimator it started with
+    callback = "callback:[{'asmp_envs.estimation.training.EstimatorCallback': {'learning_rate': 0.0}}]"
+    extra = ["--warm-start", str(active_run), "--env-kwargs", *TINY_KWARGS, "history_length:45",
+             "-params", *TINY_PARAMS, "learning_rate:0.0", callback]  # fmt: skip
+    run(["--algo", "ppo", "--env", "ASMP-Go1-Active-v0", "-n", "512", "-f", "logs", "--eval-freq", "-1", *extra],
+        tmp_path)  # fmt: skip
+    (run_dir,) = (tmp_path / "logs" / "ppo").glob("ASMP-Go1-Active-v0_*")
+    report = json.loads((run_dir / "warm_start.json").read_text())
+    assert any("widened from 30 to 45 observations" in t for t in report["taken"])
+    source, new = load_agent(active_run).estimator, load_agent(run_dir).estimator
+    assert new.history_length == 45
+    history = torch.randn(8, 45, source.input_scale.shape[0])
+    torch.testing.assert_close(new(history), source(history[:, 15:]))  # the same estimates from the last 30
 
 
 @pytest.mark.slow

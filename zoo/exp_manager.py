@@ -20,7 +20,7 @@ from stable_baselines3.common.vec_env import VecEnv, VecNormalize, unwrap_vec_no
 import zoo.hooks
 from asmp_envs.agents import POLICY_TASK_KWARGS, load_agent, normalization_path
 from asmp_envs.commands import recorded_command, shown_path
-from asmp_envs.estimation.estimator import check_compatible
+from asmp_envs.estimation.estimator import check_compatible, widened
 from asmp_envs.estimation.training import EstimatorCallback, find_estimator_env, has_estimator_env
 from asmp_envs.sim import set_mujoco_log_file
 
@@ -297,14 +297,21 @@ def warm_start(model: BaseAlgorithm, run_dir: str | Path, fresh_estimator: bool 
             f"starts from initialisation; the source's: {old})"
         )
     elif est_env is not None and source.estimator is not None and source.estimation is not None:
-        # variant and reward targets may differ (that is the point); what shapes the estimator must not
+        # variant and reward targets may differ (that is the point); what shapes the estimator must not,
+        # but for a longer history, which the source's estimator widens to without changing its output
         variant, targets = source.estimation.variant, source.estimation.targets
-        check_compatible(source.estimator.metadata(variant, targets), est_env.estimator.metadata(variant, targets))
+        start, old_h, new_h = source.estimator, source.estimator.history_length, est_env.estimator.history_length
+        if new_h > old_h and source.estimator.hidden_sizes == est_env.estimator.hidden_sizes:
+            start = widened(source.estimator, new_h)
+        check_compatible(start.metadata(variant, targets), est_env.estimator.metadata(variant, targets))
         try:
-            est_env.estimator.load_state_dict(source.estimator.state_dict())
+            est_env.estimator.load_state_dict(start.state_dict())
         except RuntimeError as e:
             raise SystemExit(f"--warm-start: the estimators of {run_dir} and of this run differ: {e}") from e
-        taken.append(f"estimator weights ({source.estimation.variant} estimator)")
+        widening = ""
+        if start is not source.estimator:
+            widening = f", widened from {old_h} to {new_h} observations (the older ones weighed 0)"
+        taken.append(f"estimator weights ({source.estimation.variant} estimator{widening})")
     elif est_env is not None:
         taken.append("no estimator (the source run has none; this run's starts fresh)")
     summary = (

@@ -26,9 +26,11 @@ makes the frozen policy act with its mean action, as every evaluation does, so t
 learns from the histories it will be scored and used on. ``--estimator-lr-schedule linear`` decays
 the estimator's Adam step size to 0 over the run (``constant``, the default, keeps the config's),
 so that the estimator a run ends with is not the last step of a noisy walk.
-``--fresh-estimator`` (with ``--warm-start``) takes the source's policy and normalisation but not its
-estimator: the run's own starts from initialisation, so that an estimator stage can train one of
-another shape (``--env-kwargs history_length:120``) under a frozen policy.
+A warm start to a longer estimator history (``--env-kwargs history_length:60`` from a run of 30)
+widens the source's estimator: its weights on the last 30 observations, 0 on the older ones, so
+that it starts computing what the source's did. ``--fresh-estimator`` (with ``--warm-start``) takes
+the source's policy and normalisation but not its estimator: the run's own starts from
+initialisation (any history length).
 ``--walk-checks N`` runs ``zoo.walk_check`` every N env steps (64 held-out robots at 1 m/s: speed
 error, falls, estimate error) into ``<run>/walk_checks.json``, carried over by ``-i``.
 """

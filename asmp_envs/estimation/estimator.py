@@ -89,6 +89,23 @@ class Estimator(nn.Module):
         }
 
 
+def widened(source: Estimator, history_length: int) -> Estimator:
+    """``source`` as an estimator of a longer history that computes the same function: the layers
+    that read the history keep their weights on the last ``source.history_length`` observations and
+    weigh the older ones 0, from where they can learn (a warm start to a longer history loses nothing)."""
+    if history_length < source.history_length:
+        raise ValueError(f"an estimator widens to a longer history only: {source.history_length} -> {history_length}")
+    reading = ["trunk.0.weight"] if source.hidden_sizes else ["estimate_head.weight", "displacement_head.weight"]
+    older = (history_length - source.history_length) * OBS_DIM  # the flattened history is oldest first
+    state = source.state_dict()
+    for key in reading:
+        w = state[key]
+        state[key] = torch.cat([torch.zeros(w.shape[0], older, dtype=w.dtype), w], dim=1)
+    est = Estimator(history_length, source.hidden_sizes)
+    est.load_state_dict(state)
+    return est
+
+
 def save_checkpoint(
     path: str | Path,
     estimator: Estimator,
