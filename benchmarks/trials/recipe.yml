@@ -2619,3 +2619,216 @@ trials:
   what: active_joint_h60_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half the draws straight, 8 m tiles) with the estimator of 60 observations
   before: +10M passive_base_s{seed}, +5M active_joint_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M h60
   walk_checks: 1000000
+# The same two stages with the queue's estimator widened to 60 observations instead of started afresh (the
+# fresh one, trained for 3M steps where the queue's had 24M, read μ worse on seed 0 than the queue's although
+# its refit did better: own ÷ refit friction 1.81x / 2.35x for Passive-SE / Active-SE). A warm start to a
+# longer history keeps the source's weights on the last 30 observations and weighs the older 30 by 0, so the
+# stage starts from the queue's estimates and learns what the older observations add.
+- name: passive_h60w_s{seed}
+  seeds: [0]
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/paper/runs/passive_curriculum_s{seed}/ppo/ASMP-Go1-Passive-v0_1
+  steps: 2000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - history_length:60
+  params: *est128_settle
+  what: the queue's passive_curriculum_s{seed}, then its curriculum_anneal stage (2M, settled 128-step fit) with the estimator widened to 60 observations (its weights on the last 30, 0 on the older ones, to start)
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  walk_checks: 1000000
+- name: passive_h60w_mixed_s{seed}
+  seeds: [0]
+  env: ASMP-Go1-Passive-v0
+  warm_start: benchmarks/results/asmp/recipe/runs/passive_h60w_s{seed}/ppo/ASMP-Go1-Passive-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - friction_redraw_s:2.0
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.5
+  - history_length:60
+  params: *est128_settle
+  what: passive_h60w_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half the draws straight, 8 m tiles) with the estimator of 60 observations
+  before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M h60w
+  walk_checks: 1000000
+- name: active_h60w_s{seed}
+  seeds: [0]
+  env: ASMP-Go1-Active-v0
+  partner: passive_h60w_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_curriculum_s{seed}/ppo/ASMP-Go1-Active-v0_1
+  steps: 2000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - history_length:60
+  params: *est128_settle
+  what: the queue's active_curriculum_s{seed}, then its curriculum_anneal stage (2M, settled 128-step fit) with the estimator widened to 60 observations (its weights on the last 30, 0 on the older ones, to start)
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  walk_checks: 1000000
+- name: active_h60w_mixed_s{seed}
+  seeds: [0]
+  env: ASMP-Go1-Active-v0
+  partner: passive_h60w_mixed_s{seed}
+  warm_start: benchmarks/results/asmp/recipe/runs/active_h60w_s{seed}/ppo/ASMP-Go1-Active-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.5
+  - history_length:60
+  params: *est128_settle
+  what: active_h60w_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half the draws straight, 8 m tiles) with the estimator of 60 observations
+  before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M h60w
+  walk_checks: 1000000
+- name: active_roughness_h60w_s{seed}
+  seeds: [0]
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_h60w_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_roughness_curriculum_s{seed}/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 2000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - history_length:60
+  params: *est128_settle
+  what: the queue's active_roughness_curriculum_s{seed}, then its curriculum_anneal stage (2M, settled 128-step fit) with the estimator widened to 60 observations (its weights on the last 30, 0 on the older ones, to start)
+  before: +10M passive_base_s{seed}, +5M active_roughness_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  walk_checks: 1000000
+- name: active_roughness_h60w_mixed_s{seed}
+  seeds: [0]
+  env: ASMP-Go1-ActiveRoughness-v0
+  partner: passive_h60w_mixed_s{seed}
+  warm_start: benchmarks/results/asmp/recipe/runs/active_roughness_h60w_s{seed}/ppo/ASMP-Go1-ActiveRoughness-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.5
+  - history_length:60
+  params: *est128_settle
+  what: active_roughness_h60w_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half the draws straight, 8 m tiles) with the estimator of 60 observations
+  before: +10M passive_base_s{seed}, +5M active_roughness_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M h60w
+  walk_checks: 1000000
+- name: active_joint_h60w_s{seed}
+  seeds: [0]
+  env: ASMP-Go1-ActiveJoint-v0
+  partner: passive_h60w_s{seed}
+  warm_start: benchmarks/results/asmp/paper/runs/active_joint_curriculum_s{seed}/ppo/ASMP-Go1-ActiveJoint-v0_1
+  steps: 2000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  scored: false
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - command_vx_range:[1.0,1.0]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[0.0,0.0]
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - history_length:60
+  params: *est128_settle
+  what: the queue's active_joint_curriculum_s{seed}, then its curriculum_anneal stage (2M, settled 128-step fit) with the estimator widened to 60 observations (its weights on the last 30, 0 on the older ones, to start)
+  before: +10M passive_base_s{seed}, +5M active_joint_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
+  walk_checks: 1000000
+- name: active_joint_h60w_mixed_s{seed}
+  seeds: [0]
+  env: ASMP-Go1-ActiveJoint-v0
+  partner: passive_h60w_mixed_s{seed}
+  warm_start: benchmarks/results/asmp/recipe/runs/active_joint_h60w_s{seed}/ppo/ASMP-Go1-ActiveJoint-v0_1
+  steps: 1000000
+  stage: estimator
+  deterministic_rollouts: true
+  estimator_lr_schedule: linear
+  env_kwargs:
+  - privileged_critic:True
+  - friction_source:'robot'
+  - reward_scale:-3.0
+  - friction_redraw_s:2.0
+  - tile_size:8.0
+  - tile_rows:4
+  - tile_cols:4
+  - command_vx_range:[0.6,1.2]
+  - command_vy_range:[0.0,0.0]
+  - command_yaw_range:[-0.6,0.6]
+  - command_resample_s:4.0
+  - command_straight_prob:0.5
+  - history_length:60
+  params: *est128_settle
+  what: active_joint_h60w_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half the draws straight, 8 m tiles) with the estimator of 60 observations
+  before: +10M passive_base_s{seed}, +5M active_joint_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M h60w
+  walk_checks: 1000000
