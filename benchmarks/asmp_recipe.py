@@ -87,7 +87,8 @@ def pin_partner(trial: str, partner: str) -> Path | None:
 def _row(name: str, label: str, partner: str, what: str, folder: Path, steps: str, minutes: str) -> str | None:
     path, ref_path = folder / f"{label}.json", folder / f"{partner}.json"
     if partner.startswith("paper/"):  # a run of benchmarks/asmp_paper.py, as it was when the trial was scored
-        ref_path = PINNED / f"{label}.json" if (PINNED / f"{label}.json").is_file() else paper_scoring(partner)
+        pinned = PINNED / f"{label}.json"
+        ref_path = pinned if pinned.is_file() else paper_scoring(partner)
     if not path.is_file() or not ref_path.is_file():
         return None
     r, ref = json.loads(path.read_text()), json.loads(ref_path.read_text())

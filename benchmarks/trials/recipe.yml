@@ -2417,7 +2417,7 @@ trials:
   estimator_lr_schedule: linear
   fresh_estimator: true
   scored: false
-  env_kwargs:
+  env_kwargs: &h60_straight_passive_kwargs
   - privileged_critic:True
   - friction_source:'robot'
   - friction_redraw_s:2.0
@@ -2440,7 +2440,7 @@ trials:
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
-  env_kwargs:
+  env_kwargs: &h60_mixed_passive_kwargs
   - privileged_critic:True
   - friction_source:'robot'
   - friction_redraw_s:2.0
@@ -2468,7 +2468,7 @@ trials:
   estimator_lr_schedule: linear
   fresh_estimator: true
   scored: false
-  env_kwargs:
+  env_kwargs: &h60_straight_active_kwargs
   - privileged_critic:True
   - friction_source:'robot'
   - reward_scale:-3.0
@@ -2493,7 +2493,7 @@ trials:
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
-  env_kwargs:
+  env_kwargs: &h60_mixed_active_kwargs
   - privileged_critic:True
   - friction_source:'robot'
   - reward_scale:-3.0
@@ -2522,18 +2522,7 @@ trials:
   estimator_lr_schedule: linear
   fresh_estimator: true
   scored: false
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-3.0
-  - friction_redraw_s:2.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  - history_length:60
+  env_kwargs: *h60_straight_active_kwargs
   params: *est128_settle
   what: the queue's active_roughness_curriculum_s{seed}, then its curriculum_anneal stage (2M, settled 128-step fit) with a fresh estimator of 60 observations
   before: +10M passive_base_s{seed}, +5M active_roughness_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
@@ -2547,20 +2536,7 @@ trials:
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-3.0
-  - friction_redraw_s:2.0
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  - command_vx_range:[0.6,1.2]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[-0.6,0.6]
-  - command_resample_s:4.0
-  - command_straight_prob:0.5
-  - history_length:60
+  env_kwargs: *h60_mixed_active_kwargs
   params: *est128_settle
   what: active_roughness_h60_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half the draws straight, 8 m tiles) with the estimator of 60 observations
   before: +10M passive_base_s{seed}, +5M active_roughness_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M h60
@@ -2576,18 +2552,7 @@ trials:
   estimator_lr_schedule: linear
   fresh_estimator: true
   scored: false
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-3.0
-  - friction_redraw_s:2.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  - history_length:60
+  env_kwargs: *h60_straight_active_kwargs
   params: *est128_settle
   what: the queue's active_joint_curriculum_s{seed}, then its curriculum_anneal stage (2M, settled 128-step fit) with a fresh estimator of 60 observations
   before: +10M passive_base_s{seed}, +5M active_joint_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
@@ -2601,20 +2566,7 @@ trials:
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-3.0
-  - friction_redraw_s:2.0
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  - command_vx_range:[0.6,1.2]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[-0.6,0.6]
-  - command_resample_s:4.0
-  - command_straight_prob:0.5
-  - history_length:60
+  env_kwargs: *h60_mixed_active_kwargs
   params: *est128_settle
   what: active_joint_h60_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half the draws straight, 8 m tiles) with the estimator of 60 observations
   before: +10M passive_base_s{seed}, +5M active_joint_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M h60
@@ -2633,17 +2585,7 @@ trials:
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   scored: false
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - friction_redraw_s:2.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  - history_length:60
+  env_kwargs: *h60_straight_passive_kwargs
   params: *est128_settle
   what: the queue's passive_curriculum_s{seed}, then its curriculum_anneal stage (2M, settled 128-step fit) with the estimator widened to 60 observations (its weights on the last 30, 0 on the older ones, to start)
   before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
@@ -2656,19 +2598,7 @@ trials:
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - friction_redraw_s:2.0
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  - command_vx_range:[0.6,1.2]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[-0.6,0.6]
-  - command_resample_s:4.0
-  - command_straight_prob:0.5
-  - history_length:60
+  env_kwargs: *h60_mixed_passive_kwargs
   params: *est128_settle
   what: passive_h60w_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half the draws straight, 8 m tiles) with the estimator of 60 observations
   before: +10M passive_base_s{seed}, +5M passive_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M h60w
@@ -2683,18 +2613,7 @@ trials:
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   scored: false
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-3.0
-  - friction_redraw_s:2.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  - history_length:60
+  env_kwargs: *h60_straight_active_kwargs
   params: *est128_settle
   what: the queue's active_curriculum_s{seed}, then its curriculum_anneal stage (2M, settled 128-step fit) with the estimator widened to 60 observations (its weights on the last 30, 0 on the older ones, to start)
   before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
@@ -2708,20 +2627,7 @@ trials:
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-3.0
-  - friction_redraw_s:2.0
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  - command_vx_range:[0.6,1.2]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[-0.6,0.6]
-  - command_resample_s:4.0
-  - command_straight_prob:0.5
-  - history_length:60
+  env_kwargs: *h60_mixed_active_kwargs
   params: *est128_settle
   what: active_h60w_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half the draws straight, 8 m tiles) with the estimator of 60 observations
   before: +10M passive_base_s{seed}, +5M active_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M h60w
@@ -2736,18 +2642,7 @@ trials:
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   scored: false
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-3.0
-  - friction_redraw_s:2.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  - history_length:60
+  env_kwargs: *h60_straight_active_kwargs
   params: *est128_settle
   what: the queue's active_roughness_curriculum_s{seed}, then its curriculum_anneal stage (2M, settled 128-step fit) with the estimator widened to 60 observations (its weights on the last 30, 0 on the older ones, to start)
   before: +10M passive_base_s{seed}, +5M active_roughness_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
@@ -2761,20 +2656,7 @@ trials:
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-3.0
-  - friction_redraw_s:2.0
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  - command_vx_range:[0.6,1.2]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[-0.6,0.6]
-  - command_resample_s:4.0
-  - command_straight_prob:0.5
-  - history_length:60
+  env_kwargs: *h60_mixed_active_kwargs
   params: *est128_settle
   what: active_roughness_h60w_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half the draws straight, 8 m tiles) with the estimator of 60 observations
   before: +10M passive_base_s{seed}, +5M active_roughness_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M h60w
@@ -2789,18 +2671,7 @@ trials:
   deterministic_rollouts: true
   estimator_lr_schedule: linear
   scored: false
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-3.0
-  - friction_redraw_s:2.0
-  - command_vx_range:[1.0,1.0]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[0.0,0.0]
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  - history_length:60
+  env_kwargs: *h60_straight_active_kwargs
   params: *est128_settle
   what: the queue's active_joint_curriculum_s{seed}, then its curriculum_anneal stage (2M, settled 128-step fit) with the estimator widened to 60 observations (its weights on the last 30, 0 on the older ones, to start)
   before: +10M passive_base_s{seed}, +5M active_joint_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum
@@ -2814,20 +2685,7 @@ trials:
   stage: estimator
   deterministic_rollouts: true
   estimator_lr_schedule: linear
-  env_kwargs:
-  - privileged_critic:True
-  - friction_source:'robot'
-  - reward_scale:-3.0
-  - friction_redraw_s:2.0
-  - tile_size:8.0
-  - tile_rows:4
-  - tile_cols:4
-  - command_vx_range:[0.6,1.2]
-  - command_vy_range:[0.0,0.0]
-  - command_yaw_range:[-0.6,0.6]
-  - command_resample_s:4.0
-  - command_straight_prob:0.5
-  - history_length:60
+  env_kwargs: *h60_mixed_active_kwargs
   params: *est128_settle
   what: active_joint_h60w_s{seed}, then the queue's mixed stage (1M, the vision collection's commands, half the draws straight, 8 m tiles) with the estimator of 60 observations
   before: +10M passive_base_s{seed}, +5M active_joint_s{seed}, +1M estfit, +3M staged, +1M redraw, +3M redraw_staged, +1M detfit, +1M anneal, +3M curriculum, +2M h60w
